@@ -1,0 +1,178 @@
+# hydromount: one rule per table or figure of He & Singh (2007). The DAG is the paper's table of
+# contents. Every rule calls the `hydromount` command (run as `python -m hydromount` from src/,
+# so that it also works inside the conda environment of envs/ without installing the package).
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "report/workflow.rst"
+
+
+validate(config, "config/config.schema.yaml")
+
+HYDROMOUNT = f"PYTHONPATH={workflow.basedir}/src python -m hydromount"
+VEHICLE = config["vehicle"]
+RUBBER = config["mounts"]["rubber"]
+QUASI_LINEAR = config["mounts"]["quasi_linear"]
+PAPER = config["paper_results"]
+
+
+rule all:
+    input:
+        "results/table1_models.csv",
+        "results/table3_modes_rubber.csv",
+        "results/table4_modes_quasilinear.csv",
+        "results/rubber_damping_inference.csv",
+        "figures/fig2_engine_bounce_mode.png",
+        "figures/fig3_coupled_modes.png",
+        "results/replication.csv",
+
+
+rule table1_models:
+    input:
+        vehicle=VEHICLE,
+        rubber=RUBBER,
+        quasi_linear=QUASI_LINEAR,
+        paper=PAPER,
+    output:
+        report("results/table1_models.csv", caption="report/table1.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/table1_models.log",
+    benchmark:
+        "benchmarks/table1_models.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} table1 --vehicle {input.vehicle} --mount rubber={input.rubber}"
+        " --mount quasi_linear={input.quasi_linear} --paper {input.paper} --out {output} 2> {log}"
+
+
+rule modal_rubber:
+    input:
+        vehicle=VEHICLE,
+        mount=RUBBER,
+    output:
+        table=report("results/table3_modes_rubber.csv", caption="report/table3.rst", category="Tables"),
+        shapes="results/table3_mode_shapes_rubber.csv",
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/modal_rubber.log",
+    benchmark:
+        "benchmarks/modal_rubber.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} modal --vehicle {input.vehicle} --mount {input.mount}"
+        " --out {output.table} --shapes {output.shapes} 2> {log}"
+
+
+rule modal_quasilinear:
+    input:
+        vehicle=VEHICLE,
+        mount=QUASI_LINEAR,
+    output:
+        table=report("results/table4_modes_quasilinear.csv", caption="report/table4.rst", category="Tables"),
+        shapes="results/table4_mode_shapes_quasilinear.csv",
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/modal_quasilinear.log",
+    benchmark:
+        "benchmarks/modal_quasilinear.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} modal --vehicle {input.vehicle} --mount {input.mount}"
+        " --out {output.table} --shapes {output.shapes} 2> {log}"
+
+
+rule rubber_damping_inference:
+    input:
+        vehicle=VEHICLE,
+        mount=RUBBER,
+        paper=PAPER,
+    output:
+        report("results/rubber_damping_inference.csv", caption="report/rubber_damping.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/rubber_damping_inference.log",
+    benchmark:
+        "benchmarks/rubber_damping_inference.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} rubber-damping --vehicle {input.vehicle} --mount {input.mount}"
+        " --paper {input.paper} --out {output} 2> {log}"
+
+
+rule fig2_engine_bounce_mode:
+    input:
+        vehicle=VEHICLE,
+        mount=RUBBER,
+        shapes="results/table3_mode_shapes_rubber.csv",
+    output:
+        report("figures/fig2_engine_bounce_mode.png", caption="report/fig2.rst", category="Figures"),
+    params:
+        hydromount=HYDROMOUNT,
+        title="Fig. 2: engine bounce mode, rubber mount",
+    log:
+        "logs/fig2_engine_bounce_mode.log",
+    benchmark:
+        "benchmarks/fig2_engine_bounce_mode.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} modeshape-figure --vehicle {input.vehicle} --mount {input.mount}"
+        " --shapes {input.shapes} --mode 'Engine bounce' --title '{params.title}' --out {output} 2> {log}"
+
+
+rule fig3_coupled_modes:
+    input:
+        vehicle=VEHICLE,
+        mount=QUASI_LINEAR,
+        shapes="results/table4_mode_shapes_quasilinear.csv",
+    output:
+        report("figures/fig3_coupled_modes.png", caption="report/fig3.rst", category="Figures"),
+    params:
+        hydromount=HYDROMOUNT,
+        title="Fig. 3: coupled engine bounce modes, quasi-linear hydraulic mount D",
+    log:
+        "logs/fig3_coupled_modes.log",
+    benchmark:
+        "benchmarks/fig3_coupled_modes.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} modeshape-figure --vehicle {input.vehicle} --mount {input.mount}"
+        " --shapes {input.shapes} --mode 'Coupled mode I (in phase)' --mode 'Coupled mode II (out of phase)'"
+        " --title '{params.title}' --out {output} 2> {log}"
+
+
+rule replication:
+    input:
+        paper=PAPER,
+        table1="results/table1_models.csv",
+        table3="results/table3_modes_rubber.csv",
+        table4="results/table4_modes_quasilinear.csv",
+    output:
+        report("results/replication.csv", caption="report/replication.rst", category="Replication"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/replication.log",
+    benchmark:
+        "benchmarks/replication.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} replicate --paper {input.paper} --result table1_models={input.table1}"
+        " --result table3_modes_rubber={input.table3} --result table4_modes_quasilinear={input.table4}"
+        " --out {output} 2> {log}"

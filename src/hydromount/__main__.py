@@ -1,0 +1,3 @@
+from hydromount.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,38 @@
+"""Write outputs atomically, so that a failed run never leaves a partial file behind."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable
+from contextlib import contextmanager
+from pathlib import Path
+
+import pandas as pd
+
+
+@contextmanager
+def atomic_path(target: Path | str):
+    """Yield a temporary path beside ``target``; rename it onto ``target`` only on success."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.replace(tmp, target)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def write_csv(frame: pd.DataFrame, target: Path | str) -> None:
+    """Write ``frame`` as CSV (no index, full float precision) atomically."""
+    with atomic_path(target) as tmp:
+        frame.to_csv(tmp, index=False, float_format="%.10g")
+
+
+def write_with(writer: Callable[[Path], None], target: Path | str) -> None:
+    """Call ``writer(tmp_path)`` and move the file it wrote onto ``target`` atomically."""
+    with atomic_path(target) as tmp:
+        writer(tmp)

@@ -1,0 +1,36 @@
+"""The interface every mount sub-system implements, and the factory from a validated spec."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+from hydromount.network import MountContribution, Node
+
+
+class MountSubsystem(ABC):
+    """A mount between an engine node and a body node.
+
+    A linear mount returns the nodes and Voigt elements it adds (:meth:`contribution`). The
+    non-linear mounts (fluid model, Eqs. 1-6; approximate clearance model, Eqs. 7-12) will add
+    first-order fluid states and event-driven forces through the same slot. DOF counts are read
+    off the assembled network, never declared by the mount.
+    """
+
+    kind: str
+    """Short machine name: ``rubber``, ``quasi_linear``, ..."""
+    figure: str
+    """The sub-figure of Fig. 1 that draws it."""
+    name: str
+
+    @abstractmethod
+    def contribution(self, engine: Node, body: Node) -> MountContribution:
+        """Nodes and elements this mount adds between ``engine`` and ``body``."""
+
+
+def mount_from_spec(spec) -> MountSubsystem:
+    """Build the mount sub-system that a validated mount spec describes."""
+    from hydromount.mounts.quasi_linear import QuasiLinearMount
+    from hydromount.mounts.rubber import RubberMount
+
+    builders = {"rubber": RubberMount, "quasi_linear": QuasiLinearMount}
+    return builders[spec.type](spec)

@@ -1,0 +1,40 @@
+"""Quasi-linear hydraulic mount, Fig. 1(c) [ref. 3]: the 7-DOF vehicle.
+
+The paper does not draw the sub-system. The reading used here (paper_notes.md, A4) follows from
+Eq. (10a), the coupled-state inertia-track equation with the base blocked and k_2 -> 0 (the
+quasi-linear parameter set has no k_2):
+
+    m_ie x_ie'' + b_ie x_ie' + k_1 (x_ie - x) = 0,
+
+so the top-chamber stiffness k_1 joins the piston (the engine) to m_ie, and the inertia-track
+resistance b_ie joins m_ie to the mount base (the front body); the rubber path k_r || b_r joins
+engine and body directly. In the vehicle the base moves, so m_ie is an ordinary node whose inertia
+acts on its absolute acceleration. Table 4 is the test of this reading (tests/test_modal_paper.py).
+"""
+
+from __future__ import annotations
+
+from hydromount.mounts.base import MountSubsystem
+from hydromount.network import MountContribution, Node, VoigtElement
+from hydromount.params import QuasiLinearMountSpec
+
+INERTIA_TRACK_NODE = "inertia_track"
+
+
+class QuasiLinearMount(MountSubsystem):
+    kind = "quasi_linear"
+    figure = "1(c)"
+
+    def __init__(self, spec: QuasiLinearMountSpec):
+        self.spec = spec
+        self.name = spec.name
+
+    def contribution(self, engine: Node, body: Node) -> MountContribution:
+        s = self.spec
+        fluid = Node(INERTIA_TRACK_NODE, "Inertia track m_ie", "mount_fluid", s.m_ie, engine.position_m, owner="mount")
+        elements = (
+            VoigtElement("mount_rubber", "k_r", engine.name, body.name, s.k_r, s.b_r, "mount"),
+            VoigtElement("mount_top_chamber", "k_1", engine.name, fluid.name, s.k_1, 0.0, "mount"),
+            VoigtElement("mount_inertia_track", "b_ie", fluid.name, body.name, 0.0, s.b_ie, "mount"),
+        )
+        return MountContribution(nodes=(fluid,), elements=elements)

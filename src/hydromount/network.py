@@ -1,0 +1,144 @@
+"""Assemble a vehicle and a mount sub-system into one mechanical network: M, C, K.
+
+The vehicle is a list of lumped masses (nodes) and Voigt connections (a spring and a dashpot in
+parallel) between two nodes or between a node and the rigid ``ground``, as in finite-element and
+multibody codes: no matrix is written by hand. A mount sub-system contributes its own internal
+nodes (the quasi-linear mount's inertia-track mass m_ie) and elements; the 6- and 7-DOF models of
+Table 1 are then the same vehicle with a different mount plugged into the same slot, and their
+DOF counts are computed here, not typed.
+
+The equations of motion of the assembled network are M x'' + C x' + K x = f, x upward [m], SI.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hydromount.params import GROUND, VehicleSpec
+
+
+@dataclass(frozen=True)
+class Node:
+    """A lumped mass with one vertical DOF. ``role`` is engine, body, wheel or mount_fluid."""
+
+    name: str
+    label: str
+    role: str
+    mass_kg: float
+    position_m: float
+    owner: str = "vehicle"
+
+
+@dataclass(frozen=True)
+class VoigtElement:
+    """Spring k [N/m] and dashpot c [N-s/m] in parallel between nodes ``a`` and ``b``.
+
+    ``b`` may be :data:`~hydromount.params.GROUND`. Either coefficient may be zero (b_ie of the
+    quasi-linear mount is a pure dashpot, k_1 a pure spring).
+    """
+
+    name: str
+    symbol: str
+    a: str
+    b: str
+    stiffness_N_per_m: float
+    damping_Ns_per_m: float
+    owner: str = "vehicle"
+
+
+@dataclass(frozen=True)
+class MountContribution:
+    """What a mount sub-system adds to the network: internal nodes and elements."""
+
+    nodes: tuple[Node, ...] = ()
+    elements: tuple[VoigtElement, ...] = ()
+
+
+@dataclass(frozen=True)
+class Network:
+    """Nodes and elements of an assembled model, with its matrices in SI.
+
+    ``dof_names`` orders the rows of M, C and K: the vehicle's masses in file order, then the
+    mount's internal nodes. Nothing downstream depends on that order (see the renumbering test).
+    """
+
+    name: str
+    nodes: tuple[Node, ...]
+    elements: tuple[VoigtElement, ...]
+    mount_kind: str = ""
+    mount_name: str = ""
+    mass_matrix: np.ndarray = field(init=False, repr=False)
+    damping_matrix: np.ndarray = field(init=False, repr=False)
+    stiffness_matrix: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self):
+        names = [n.name for n in self.nodes]
+        if len(set(names)) != len(names):
+            raise ValueError(f"duplicate node names in network {self.name!r}: {names}")
+        index = {name: i for i, name in enumerate(names)}
+        n = len(names)
+        mass = np.diag([node.mass_kg for node in self.nodes]).astype(float)
+        damping = np.zeros((n, n))
+        stiffness = np.zeros((n, n))
+        for element in self.elements:
+            for node in (element.a, element.b):
+                if node != GROUND and node not in index:
+                    raise ValueError(f"element {element.name!r} names unknown node {node!r}")
+            ends = [index[node] for node in (element.a, element.b) if node != GROUND]
+            # Stamp the 2x2 (or 1x1 to ground) element matrix [[1, -1], [-1, 1]] * coefficient.
+            for matrix, value in ((stiffness, element.stiffness_N_per_m), (damping, element.damping_Ns_per_m)):
+                for i in ends:
+                    matrix[i, i] += value
+                if len(ends) == 2:
+                    i, j = ends
+                    matrix[i, j] -= value
+                    matrix[j, i] -= value
+        object.__setattr__(self, "mass_matrix", mass)
+        object.__setattr__(self, "damping_matrix", damping)
+        object.__setattr__(self, "stiffness_matrix", stiffness)
+
+    @property
+    def dof_names(self) -> tuple[str, ...]:
+        return tuple(node.name for node in self.nodes)
+
+    @property
+    def n_dof(self) -> int:
+        """Number of mechanical DOFs (one per node)."""
+        return len(self.nodes)
+
+    def index(self, name: str) -> int:
+        """Row of node ``name`` in the matrices."""
+        try:
+            return self.dof_names.index(name)
+        except ValueError:
+            raise KeyError(f"no DOF named {name!r}; DOFs are: {', '.join(self.dof_names)}") from None
+
+    def node(self, name: str) -> Node:
+        return self.nodes[self.index(name)]
+
+
+def vehicle_nodes(vehicle: VehicleSpec) -> tuple[Node, ...]:
+    return tuple(Node(name, spec.label, spec.role, spec.mass, spec.position) for name, spec in vehicle.masses.items())
+
+
+def vehicle_elements(vehicle: VehicleSpec) -> tuple[VoigtElement, ...]:
+    return tuple(
+        VoigtElement(name, spec.symbol, spec.between[0], spec.between[1], spec.stiffness, spec.damping)
+        for name, spec in vehicle.connections.items()
+    )
+
+
+def assemble(vehicle: VehicleSpec, mount) -> Network:
+    """Plug ``mount`` (a :class:`hydromount.mounts.MountSubsystem`) into the vehicle's mount slot."""
+    nodes = vehicle_nodes(vehicle)
+    by_name = {node.name: node for node in nodes}
+    contribution = mount.contribution(by_name[vehicle.mount_slot.engine], by_name[vehicle.mount_slot.body])
+    return Network(
+        name=f"{vehicle.name} + {mount.name}",
+        nodes=nodes + contribution.nodes,
+        elements=vehicle_elements(vehicle) + contribution.elements,
+        mount_kind=mount.kind,
+        mount_name=mount.name,
+    )

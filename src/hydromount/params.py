@@ -1,0 +1,315 @@
+"""Load and validate parameter files; convert units to SI once; return frozen objects.
+
+A parameter file is YAML read with a safe loader (nothing in it is evaluated). Every quantity is a
+string in the paper's own units ("22 N/mm", "200 N-s/m", "125 kg"); it is converted to SI here and
+nowhere else. Every problem is reported as a :class:`ParameterError` naming the file, the dotted key
+path and what is wrong, so that the command can print it and exit before writing anything.
+
+Two kinds of file exist so far:
+
+* a *vehicle* (Table 2): masses, Voigt connections between masses or to ``ground``, and the mount
+  slot (which mass is the engine and which is the body the mount sits on);
+* a *mount* sub-system, selected by its ``type`` key: ``rubber`` (Fig. 1b) or ``quasi_linear``
+  (Fig. 1c).
+"""
+
+from __future__ import annotations
+
+import difflib
+import typing
+from pathlib import Path
+from typing import Annotated, Literal
+
+import yaml
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, ValidationError
+
+from hydromount.units import UnitError, to_si
+
+GROUND = "ground"
+"""The name of the rigid base node; no mass may take it."""
+
+
+class ParameterError(ValueError):
+    """One problem in one parameter file: which file, which key, what is wrong."""
+
+    def __init__(self, path: Path | str, key: str, problem: str):
+        self.path = str(path)
+        self.key = key
+        self.problem = problem
+        super().__init__(f"{self.path}: {key}: {problem}" if key else f"{self.path}: {problem}")
+
+
+class ParameterErrors(ValueError):
+    """Every problem found in one file (usually one); ``str()`` gives one line per problem."""
+
+    def __init__(self, errors: list[ParameterError]):
+        self.errors = errors
+        super().__init__("\n".join(str(e) for e in errors))
+
+
+# ---- quantity fields ------------------------------------------------------------------------------
+
+
+def _quantity(dimension: str):
+    def parse(value: object) -> float:
+        try:
+            return to_si(value, dimension)
+        except UnitError as exc:
+            raise ValueError(str(exc)) from None
+
+    return BeforeValidator(parse)
+
+
+def _positive(value: float) -> float:
+    if not value > 0.0:
+        raise ValueError(f"must be positive, got {value:g} (SI)")
+    return value
+
+
+def _non_negative(value: float) -> float:
+    if not value >= 0.0:
+        raise ValueError(f"must not be negative, got {value:g} (SI)")
+    return value
+
+
+Mass_kg = Annotated[float, _quantity("mass"), AfterValidator(_positive)]
+Stiffness_N_per_m = Annotated[float, _quantity("stiffness"), AfterValidator(_positive)]
+Damping_Ns_per_m = Annotated[float, _quantity("damping"), AfterValidator(_non_negative)]
+Length_m = Annotated[float, _quantity("length")]
+PositiveLength_m = Annotated[float, _quantity("length"), AfterValidator(_positive)]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
+
+
+# ---- vehicle --------------------------------------------------------------------------------------
+
+
+class MassSpec(_Frozen):
+    """One lumped mass of the vehicle (Table 2), in SI."""
+
+    label: str
+    role: Literal["engine", "body", "wheel"]
+    mass: Mass_kg
+    # Longitudinal station of the mass [m]. The paper gives none; it is used only to draw the
+    # half-vehicle and to order body masses front to rear when a mode is labelled.
+    position: Length_m
+
+
+class ConnectionSpec(_Frozen):
+    """A Voigt element (spring k and dashpot c in parallel) between two nodes, in SI."""
+
+    symbol: str
+    between: tuple[str, str]
+    stiffness: Stiffness_N_per_m
+    damping: Damping_Ns_per_m
+
+
+class MountSlotSpec(_Frozen):
+    """Where the mount sub-system sits: between the engine mass and the body mass it supports."""
+
+    engine: str
+    body: str
+
+
+class VehicleSpec(_Frozen):
+    """A vehicle network: masses, connections and the mount slot, all in SI."""
+
+    name: str
+    source: str = ""
+    masses: dict[str, MassSpec]
+    connections: dict[str, ConnectionSpec]
+    mount_slot: MountSlotSpec
+
+
+# ---- mounts ---------------------------------------------------------------------------------------
+
+
+class RubberMountSpec(_Frozen):
+    """Rubber mount of Fig. 1(b): k_r and b_r in parallel (Voigt), in SI."""
+
+    type: Literal["rubber"]
+    name: str
+    source: str = ""
+    k_r: Stiffness_N_per_m
+    b_r: Damping_Ns_per_m
+
+
+class QuasiLinearMountSpec(_Frozen):
+    """Quasi-linear hydraulic mount of Fig. 1(c) [ref. 3], in SI.
+
+    k_r, b_r: rubber path (engine to body); k_1: top-chamber stiffness (engine to m_ie);
+    b_ie: inertia-track damping (m_ie to body); m_ie: effective inertia-track fluid mass.
+    ``excitation_pp`` is the peak-to-peak displacement at which the parameters were estimated.
+    """
+
+    type: Literal["quasi_linear"]
+    name: str
+    source: str = ""
+    excitation_pp: PositiveLength_m
+    k_r: Stiffness_N_per_m
+    b_r: Damping_Ns_per_m
+    k_1: Stiffness_N_per_m
+    b_ie: Damping_Ns_per_m
+    m_ie: Mass_kg
+
+
+MOUNT_SPEC_BY_TYPE: dict[str, type[_Frozen]] = {
+    "rubber": RubberMountSpec,
+    "quasi_linear": QuasiLinearMountSpec,
+}
+
+MountSpec = RubberMountSpec | QuasiLinearMountSpec
+
+
+# ---- YAML reading ---------------------------------------------------------------------------------
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """A safe loader that refuses duplicate keys (the plain one keeps the last silently)."""
+
+
+def _construct_unique_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False):
+    seen: set = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key!r}", key_node.start_mark)
+        seen.add(key)
+    return loader.construct_mapping(node, deep=deep)
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique_mapping)
+
+
+def read_yaml_mapping(path: Path | str) -> dict:
+    """Read a YAML file whose top level is a mapping; raise :class:`ParameterErrors` otherwise."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ParameterErrors([ParameterError(path, "", f"cannot read file: {exc.strerror}")]) from None
+    except UnicodeDecodeError:
+        raise ParameterErrors([ParameterError(path, "", "is not UTF-8 text")]) from None
+    try:
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise ParameterErrors([ParameterError(path, "", f"malformed YAML{where}: {problem}")]) from None
+    if not isinstance(data, dict):
+        raise ParameterErrors(
+            [ParameterError(path, "", f"top level must be a mapping of keys, got {type(data).__name__}")]
+        )
+    return data
+
+
+# ---- error formatting -----------------------------------------------------------------------------
+
+
+def _model_at(model: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
+    """The model class that owns the last element of ``loc`` (to list its allowed keys)."""
+    current: object = model
+    for part in loc[:-1]:
+        if isinstance(current, type) and issubclass(current, BaseModel):
+            field = current.model_fields.get(str(part))
+            if field is None:
+                return None
+            current = field.annotation
+        elif typing.get_origin(current) is dict:
+            current = typing.get_args(current)[1]
+        else:
+            return None
+    if typing.get_origin(current) is dict:
+        return None
+    return current if isinstance(current, type) and issubclass(current, BaseModel) else None
+
+
+def _describe(model: type[BaseModel], error: dict) -> str:
+    kind = error["type"]
+    loc = tuple(error["loc"])
+    if kind == "missing":
+        return "missing key"
+    if kind == "extra_forbidden":
+        owner = _model_at(model, loc)
+        allowed = sorted(owner.model_fields) if owner else []
+        hint = difflib.get_close_matches(str(loc[-1]), allowed, n=1)
+        text = "unknown key"
+        if hint:
+            text += f" (did you mean {hint[0]!r}?)"
+        if allowed:
+            text += f"; allowed keys: {', '.join(allowed)}"
+        return text
+    message = error["msg"]
+    return message.removeprefix("Value error, ")
+
+
+def _validate(model: type[BaseModel], data: dict, path: Path, prefix: str = ""):
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        problems = []
+        for error in exc.errors():
+            key = ".".join(str(p) for p in (prefix, *error["loc"]) if p != "")
+            problems.append(ParameterError(path, key, _describe(model, error)))
+        raise ParameterErrors(problems) from None
+
+
+# ---- loaders --------------------------------------------------------------------------------------
+
+
+def _check_vehicle_topology(vehicle: VehicleSpec, path: Path) -> None:
+    """Cross-key checks: every node a connection names exists, the mount slot names masses."""
+    problems: list[ParameterError] = []
+    names = sorted(vehicle.masses)
+    known = f"masses are: {', '.join(names)}"
+    if GROUND in vehicle.masses:
+        problems.append(ParameterError(path, f"masses.{GROUND}", f"{GROUND!r} is the rigid base; rename the mass"))
+    if not vehicle.masses:
+        problems.append(ParameterError(path, "masses", "must list at least one mass"))
+    for name, connection in vehicle.connections.items():
+        for node in connection.between:
+            if node != GROUND and node not in vehicle.masses:
+                problems.append(
+                    ParameterError(
+                        path, f"connections.{name}.between", f"unknown mass {node!r} ({known}, or {GROUND!r})"
+                    )
+                )
+        if connection.between[0] == connection.between[1]:
+            problems.append(ParameterError(path, f"connections.{name}.between", "connects a node to itself"))
+    for role in ("engine", "body"):
+        node = getattr(vehicle.mount_slot, role)
+        if node not in vehicle.masses:
+            problems.append(ParameterError(path, f"mount_slot.{role}", f"unknown mass {node!r} ({known})"))
+    if vehicle.mount_slot.engine == vehicle.mount_slot.body:
+        problems.append(ParameterError(path, "mount_slot", "engine and body must be different masses"))
+    if problems:
+        raise ParameterErrors(problems)
+
+
+def load_vehicle(path: Path | str) -> VehicleSpec:
+    """Read a vehicle file (Table 2 layout) and return it validated, in SI."""
+    path = Path(path)
+    vehicle = _validate(VehicleSpec, read_yaml_mapping(path), path)
+    _check_vehicle_topology(vehicle, path)
+    return vehicle
+
+
+def load_mount(path: Path | str) -> MountSpec:
+    """Read a mount file; its ``type`` key selects the sub-system. Returned validated, in SI."""
+    path = Path(path)
+    data = read_yaml_mapping(path)
+    mount_type = data.get("type")
+    if mount_type is None:
+        raise ParameterErrors([ParameterError(path, "type", f"missing key; one of: {', '.join(MOUNT_SPEC_BY_TYPE)}")])
+    if mount_type not in MOUNT_SPEC_BY_TYPE:
+        raise ParameterErrors(
+            [
+                ParameterError(
+                    path, "type", f"unknown mount type {mount_type!r}; one of: {', '.join(MOUNT_SPEC_BY_TYPE)}"
+                )
+            ]
+        )
+    return _validate(MOUNT_SPEC_BY_TYPE[mount_type], data, path)

@@ -1,0 +1,116 @@
+"""Figures: DataFrame in, figure out, one style for every figure of the project."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # no screen: figures are files
+
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from hydromount.io import write_with  # noqa: E402
+from hydromount.params import GROUND  # noqa: E402
+
+STYLE = {
+    "figure.dpi": 150,
+    "savefig.dpi": 150,
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "axes.grid": False,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "font.family": "DejaVu Sans",
+}
+COLOURS = {"undeformed": "0.65", "deformed": "#1f5fa8", "ground": "0.3", "fluid": "#c0392b"}
+
+# Horizontal drawing offset [m] of the mount's fluid mass, so that it does not sit on the line
+# from the engine to the body it is drawn between.
+_FLUID_OFFSET_M = 0.45
+_GROUND_LEVEL = -0.9
+_MODE_SCALE = 0.5  # drawing units per unit of normalised mode shape
+
+
+def apply_style() -> None:
+    plt.rcParams.update(STYLE)
+
+
+def _drawing_x(row) -> float:
+    return row["position_m"] + (_FLUID_OFFSET_M if row["role"] == "mount_fluid" else 0.0)
+
+
+def _draw_network(ax, nodes: pd.DataFrame, elements: pd.DataFrame, displacement: dict, colour, style, lw):
+    coords = {
+        row["dof"]: (_drawing_x(row), row["level"] + displacement.get(row["dof"], 0.0)) for _, row in nodes.iterrows()
+    }
+    for _, element in elements.iterrows():
+        xa, ya = coords[element["a"]]
+        if element["b"] == GROUND:
+            xb, yb = xa, _GROUND_LEVEL
+        else:
+            xb, yb = coords[element["b"]]
+        ax.plot([xa, xb], [ya, yb], color=colour, ls=style, lw=lw, zorder=1)
+    return coords
+
+
+def mode_shape_figure(shapes: pd.DataFrame, elements: pd.DataFrame, modes: list[str], title: str) -> plt.Figure:
+    """Draw ``modes`` (names from the ``mode`` column) on a sketch of the network.
+
+    ``shapes`` is :func:`hydromount.studies.modal_tables.mode_shape_table`; ``elements`` is
+    :func:`~hydromount.studies.modal_tables.element_table`. Each mass is drawn at its station and
+    level, grey at rest and blue displaced by the real part of the mode shape (scaled so that its
+    largest component is 1); the label gives |phi| and its phase relative to that component.
+    """
+    apply_style()
+    missing = [m for m in modes if m not in set(shapes["mode"])]
+    if missing:
+        raise KeyError(f"modes not found: {missing}; modes are: {sorted(set(shapes['mode']))}")
+    fig, axes = plt.subplots(1, len(modes), figsize=(5.2 * len(modes), 4.2), squeeze=False)
+    for ax, mode_name in zip(axes[0], modes, strict=True):
+        nodes = shapes[shapes["mode"] == mode_name]
+        first = nodes.iloc[0]
+        displacement = dict(zip(nodes["dof"], _MODE_SCALE * nodes["re"], strict=True))
+        _draw_network(ax, nodes, elements, {}, COLOURS["undeformed"], "--", 0.8)
+        coords = _draw_network(ax, nodes, elements, displacement, COLOURS["deformed"], "-", 1.2)
+        xs = [x for x, _ in coords.values()]
+        ax.plot([min(xs) - 0.4, max(xs) + 0.6], [_GROUND_LEVEL] * 2, color=COLOURS["ground"], lw=2)
+        for _, row in nodes.iterrows():
+            x0 = _drawing_x(row)
+            colour = COLOURS["fluid"] if row["role"] == "mount_fluid" else COLOURS["deformed"]
+            ax.plot(x0, row["level"], "s", ms=9, mfc="white", mec=COLOURS["undeformed"], zorder=2)
+            x, y = coords[row["dof"]]
+            ax.plot(x, y, "s", ms=9, color=colour, zorder=3)
+            # Label masses on the front station to the left, the rest to the right, so that the
+            # stacked engine / body / wheel labels do not run into the mount's fluid mass.
+            left = row["role"] != "mount_fluid" and row["position_m"] == nodes["position_m"].min()
+            ax.annotate(
+                f"{row['label']}\n|φ|={row['magnitude']:.2f}, {row['phase_deg']:+.0f}°",
+                (x, y),
+                xytext=(-8, 0) if left else (6, 5),
+                textcoords="offset points",
+                fontsize=6.5,
+                ha="right" if left else "left",
+                va="center" if left else "bottom",
+                zorder=4,
+            )
+        ax.set_title(f"{mode_name}\nf_n = {first['fn_hz']:.2f} Hz, ζ = {first['zeta_pct']:.1f} %")
+        ax.set_xlabel("longitudinal station [m] (assumed, drawing only)")
+        ax.set_xticks(sorted(set(nodes["position_m"])))
+        ax.set_yticks([])
+        ax.spines["left"].set_visible(False)
+        ax.set_xlim(min(xs) - 1.5, max(xs) + 1.4)
+        ax.set_ylim(_GROUND_LEVEL - 0.2, 3.8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def save_figure(fig: plt.Figure, target: Path | str) -> None:
+    """Save atomically (no half-written PNG if anything fails) and close."""
+    suffix = Path(target).suffix.lstrip(".") or "png"
+    write_with(lambda tmp: fig.savefig(tmp, format=suffix, bbox_inches="tight"), target)
+    plt.close(fig)

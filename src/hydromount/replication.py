@@ -1,0 +1,128 @@
+"""Paper vs replication: one row per printed number -> ``results/replication.csv``.
+
+Columns: study, quantity, paper, replicated, unit, tolerance, within_tolerance, note. The paper's
+values and tolerances come from ``data/paper_results.yaml`` only; the replicated values from the
+result tables the pipeline wrote. Modes are matched by label, never by index, so a mislabelled or
+missing mode shows up as a failed row instead of a silent comparison with the wrong mode.
+
+Each study contributes rows through a builder registered in :data:`ROW_BUILDERS`; later studies
+add their own builders.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import pandas as pd
+
+COLUMNS = ["study", "quantity", "paper", "replicated", "unit", "tolerance", "within_tolerance", "note"]
+
+
+def _row(study, quantity, paper, replicated, unit, tolerance, note="") -> dict:
+    if replicated is None or (isinstance(replicated, float) and np.isnan(replicated)):
+        within = False
+    else:
+        # A relative slack of 1e-9 absorbs the binary representation of the printed decimals.
+        within = bool(abs(replicated - paper) <= tolerance * (1 + 1e-9))
+    return {
+        "study": study,
+        "quantity": quantity,
+        "paper": paper,
+        "replicated": replicated,
+        "unit": unit,
+        "tolerance": tolerance,
+        "within_tolerance": within,
+        "note": note,
+    }
+
+
+def modal_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
+    """Natural frequency and damping ratio of every printed mode, matched by mode label."""
+    tolerance = paper["tolerance"]
+    by_label = table.set_index("mode")
+    rows = []
+    for printed in paper["modes"]:
+        label = printed["mode"]
+        found = label in by_label.index
+        note = f"{paper['source']}, mode {printed['index']}"
+        if found and int(by_label.loc[label, "index"]) != printed["index"]:
+            note += f" (replicated as mode {int(by_label.loc[label, 'index'])})"
+        if not found:
+            note += ": no replicated mode has this label"
+        for column, unit, name in (("fn_hz", "Hz", "f_n"), ("zeta_pct", "%", "zeta")):
+            value = float(by_label.loc[label, column]) if found else np.nan
+            rows.append(_row(study, f"{label}: {name}", printed[column], value, unit, tolerance[column], note))
+    return rows
+
+
+def ratio_rows(study: str, paper: dict, rubber: pd.DataFrame, quasi_linear: pd.DataFrame) -> list[dict]:
+    """Damping-ratio ratios quoted in the text (quasi-linear mode over rubber engine bounce)."""
+    rows = []
+    for ratio in paper["ratios"]:
+        numerator = quasi_linear.set_index("mode")["zeta_pct"].get(ratio["numerator"], np.nan)
+        denominator = rubber.set_index("mode")["zeta_pct"].get(ratio["denominator"], np.nan)
+        rows.append(
+            _row(
+                study,
+                ratio["quantity"],
+                ratio["paper"],
+                float(numerator / denominator),
+                "-",
+                ratio["tolerance"],
+                f"{paper['source']}; printed to one significant figure",
+            )
+        )
+    return rows
+
+
+def table1_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
+    """DOF count of each model type; models not built yet are listed with no replicated value."""
+    rows = []
+    for printed, (_, built) in zip(paper["rows"], table.iterrows(), strict=True):
+        quantity = f"{printed['model_type']}: DOF ({printed['dof_paper']})"
+        if built["status"] != "built":
+            row = _row(study, quantity, printed["dof"], np.nan, "DOF", 0, "not yet built")
+            row["within_tolerance"] = pd.NA  # not evaluated, rather than failed
+            rows.append(row)
+        else:
+            rows.append(
+                _row(
+                    study, quantity, printed["dof"], int(built["dof"]), "DOF", 0, "computed from the assembled network"
+                )
+            )
+    return rows
+
+
+# study name -> (result tables it needs, builder)
+ROW_BUILDERS: dict[str, tuple[tuple[str, ...], Callable[..., list[dict]]]] = {
+    "table1_models": (
+        ("table1_models",),
+        lambda p, r: table1_rows("table1_models", p["table1_models"], r["table1_models"]),
+    ),
+    "table3_modes_rubber": (
+        ("table3_modes_rubber",),
+        lambda p, r: modal_rows("table3_modes_rubber", p["table3_modes_rubber"], r["table3_modes_rubber"]),
+    ),
+    "table4_modes_quasilinear": (
+        ("table4_modes_quasilinear",),
+        lambda p, r: modal_rows(
+            "table4_modes_quasilinear", p["table4_modes_quasilinear"], r["table4_modes_quasilinear"]
+        ),
+    ),
+    "text_modal_claims": (
+        ("table3_modes_rubber", "table4_modes_quasilinear"),
+        lambda p, r: ratio_rows(
+            "text_modal_claims", p["text_modal_claims"], r["table3_modes_rubber"], r["table4_modes_quasilinear"]
+        ),
+    ),
+}
+
+
+def build_replication(paper: dict, results: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """All rows whose result tables are in ``results`` (keyed like :data:`ROW_BUILDERS`' needs)."""
+    rows: list[dict] = []
+    for needs, builder in ROW_BUILDERS.values():
+        if all(name in results for name in needs):
+            rows.extend(builder(paper, results))
+    return pd.DataFrame(rows, columns=COLUMNS)

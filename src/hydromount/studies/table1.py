@@ -1,0 +1,42 @@
+"""Table 1: the mount sub-system models, with DOF counts computed from the assembled models."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from hydromount.model import load_network
+
+
+def table1_models(paper_rows: list[dict], vehicle_file: Path | str, mount_files: dict[str, Path | str]) -> pd.DataFrame:
+    """One row per model type of Table 1.
+
+    ``paper_rows`` are the printed rows (``data/paper_results.yaml``); ``mount_files`` maps a
+    mount kind (``rubber``, ``quasi_linear``, ...) to its parameter file. A kind without a file,
+    or whose model is not implemented yet, is reported as "not yet built" rather than guessed.
+    """
+    rows = []
+    for paper in paper_rows:
+        kind = paper["mount_kind"]
+        row = {
+            "model_type": paper["model_type"],
+            "mount": paper["mount"],
+            "figure": paper["figure"],
+            "analysis_domain": paper["analysis_domain"],
+            "modeling_effort": paper["modeling_effort"],
+            "mount_kind": kind,
+            "dof_paper": paper["dof_paper"],
+        }
+        if kind in mount_files:
+            network = load_network(vehicle_file, mount_files[kind])
+            row.update(
+                dof=network.n_dof,
+                vehicle_dof=sum(n.owner == "vehicle" for n in network.nodes),
+                mount_dof=sum(n.owner == "mount" for n in network.nodes),
+                status="built",
+            )
+        else:
+            row.update(dof=pd.NA, vehicle_dof=pd.NA, mount_dof=pd.NA, status="not yet built")
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -1,0 +1,88 @@
+"""Parse the paper's unit strings ("22 N/mm", "200 N-s/m", "2,000 N/mm") into SI floats.
+
+Parameter files are written in the units the paper prints; this module is the one place where they
+are converted to SI (kg, m, s, N, Pa). Everything downstream of :mod:`hydromount.params` is SI.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from functools import lru_cache
+
+# The physical dimensions a parameter may have, each with its SI unit (the unit the float returned
+# by :func:`to_si` is in).
+SI_UNIT_OF_DIMENSION = {
+    "mass": "kg",
+    "stiffness": "N/m",
+    "damping": "N*s/m",
+    "length": "m",
+    "frequency": "Hz",
+    "force": "N",
+    "dimensionless": "",
+}
+
+# A number as people type it: optional sign, digits with optional thousands commas (Table 2 prints
+# "2,000"), optional decimals and exponent. NaN and infinity are recognised so that they can be
+# rejected with a message of their own rather than a parse error.
+_NUMBER = r"[-+]?(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d*)?(?:[eE][-+]?\d+)?|[-+]?\.\d+(?:[eE][-+]?\d+)?"
+_QUANTITY = re.compile(rf"^\s*(?P<number>{_NUMBER}|[-+]?(?:nan|inf|infinity))\s*(?P<unit>.*?)\s*$", re.IGNORECASE)
+# The paper writes products of units with a hyphen ("N-s/m"); pint would read it as a minus sign.
+_HYPHEN_PRODUCT = re.compile(r"(?<=[A-Za-z])-(?=[A-Za-z])")
+
+
+class UnitError(ValueError):
+    """A quantity string that cannot be read, or that has the wrong physical dimension."""
+
+
+@lru_cache(maxsize=1)
+def _registry():
+    # pint is imported lazily: it costs ~0.3 s, and only parameter loading needs it.
+    import pint
+
+    return pint.UnitRegistry()
+
+
+def to_si(text: object, dimension: str) -> float:
+    """Return the SI value of a quantity string such as ``"22 N/mm"`` (-> 22000.0 N/m).
+
+    ``dimension`` is a key of :data:`SI_UNIT_OF_DIMENSION`. Raises :class:`UnitError` with a
+    message that says what is wrong (not a string, no unit, unknown unit, wrong dimension, not
+    finite). A dimensionless quantity may be a bare number.
+    """
+    if dimension not in SI_UNIT_OF_DIMENSION:
+        raise KeyError(f"unknown dimension {dimension!r}")
+    si_unit = SI_UNIT_OF_DIMENSION[dimension]
+    if isinstance(text, bool) or text is None:
+        raise UnitError(f"expected a quantity like '1 {si_unit or '-'}', got {text!r}")
+    if isinstance(text, (int, float)):
+        if dimension != "dimensionless":
+            raise UnitError(f"missing unit: write the value with its unit, e.g. '{text} {si_unit}'")
+        value = float(text)
+        if not math.isfinite(value):
+            raise UnitError(f"is not a finite number: {text!r}")
+        return value
+    if not isinstance(text, str):
+        raise UnitError(f"expected a quantity string like '1 {si_unit}', got {type(text).__name__}")
+    match = _QUANTITY.match(text)
+    if match is None:
+        raise UnitError(f"cannot read {text!r} as '<number> <unit>'")
+    value = float(match["number"].replace(",", ""))
+    if not math.isfinite(value):
+        raise UnitError(f"is not a finite number: {text!r}")
+    unit_text = _HYPHEN_PRODUCT.sub("*", match["unit"])
+    if not unit_text:
+        if dimension == "dimensionless":
+            return value
+        raise UnitError(f"missing unit in {text!r}: expected a unit of {dimension} such as '{si_unit}'")
+    ureg = _registry()
+    try:
+        unit = ureg.Unit(unit_text)
+    except Exception as exc:  # pint raises several types for an unreadable unit
+        raise UnitError(f"unknown unit {match['unit']!r} in {text!r}") from exc
+    target = ureg.Unit(si_unit) if si_unit else ureg.dimensionless
+    if unit.dimensionality != target.dimensionality:
+        raise UnitError(
+            f"wrong unit in {text!r}: {match['unit']!r} is not a unit of {dimension} (expected e.g. '{si_unit}')"
+        )
+    return float(ureg.Quantity(value, unit).to(target).magnitude)
