@@ -1,6 +1,9 @@
 # hydromount: one rule per table or figure of He & Singh (2007). The DAG is the paper's table of
-# contents. Every rule calls the `hydromount` command (run as `python -m hydromount` from src/,
-# so that it also works inside the conda environment of envs/ without installing the package).
+# contents. Every rule calls the `hydromount` command, run as `python -m hydromount` from src/ so
+# that it also works inside the conda environment of envs/ without installing the package.
+import sys
+
+from snakemake.settings.types import DeploymentMethod
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -14,7 +17,10 @@ report: "report/workflow.rst"
 
 validate(config, "config/config.schema.yaml")
 
-HYDROMOUNT = f"PYTHONPATH={workflow.basedir}/src python -m hydromount"
+# With --sdm conda the rule's environment provides `python`; otherwise use the interpreter that
+# runs Snakemake (the project's .venv), even when that venv is not activated.
+_PYTHON = "python" if DeploymentMethod.CONDA in workflow.deployment_settings.deployment_method else sys.executable
+HYDROMOUNT = f"PYTHONPATH={workflow.basedir}/src {_PYTHON} -m hydromount"
 VEHICLE = config["vehicle"]
 RUBBER = config["mounts"]["rubber"]
 QUASI_LINEAR = config["mounts"]["quasi_linear"]

@@ -87,8 +87,9 @@ def mode_shape_figure(shapes: pd.DataFrame, elements: pd.DataFrame, modes: list[
             # Label masses on the front station to the left, the rest to the right, so that the
             # stacked engine / body / wheel labels do not run into the mount's fluid mass.
             left = row["role"] != "mount_fluid" and row["position_m"] == nodes["position_m"].min()
+            phase_deg = row["phase_deg"] if abs(row["phase_deg"]) >= 0.5 else 0.0  # no "-0°"
             ax.annotate(
-                f"{row['label']}\n|φ|={row['magnitude']:.2f}, {row['phase_deg']:+.0f}°",
+                f"{row['label']}\n|φ|={row['magnitude']:.2f}, {phase_deg:+.0f}°",
                 (x, y),
                 xytext=(-8, 0) if left else (6, 5),
                 textcoords="offset points",

@@ -1,0 +1,142 @@
+"""End to end: the Snakemake pipeline in a temporary copy of the repository produces every file
+of `rule all` and the report, the replication table holds, and every notebook executes on it."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import nbclient
+import nbformat
+import pandas as pd
+import pytest
+from conftest import REPO
+
+pytestmark = pytest.mark.pipeline
+
+EXPECTED_OUTPUTS = [
+    "results/table1_models.csv",
+    "results/table3_modes_rubber.csv",
+    "results/table4_modes_quasilinear.csv",
+    "results/rubber_damping_inference.csv",
+    "results/replication.csv",
+    "figures/fig2_engine_bounce_mode.png",
+    "figures/fig3_coupled_modes.png",
+]
+_IGNORE = shutil.ignore_patterns(
+    ".venv",
+    ".git",
+    ".snakemake",
+    "logs",
+    "benchmarks",
+    "results",
+    "figures",
+    "__pycache__",
+    ".pytest_cache",
+    ".hypothesis",
+    ".ruff_cache",
+    "*.egg-info",
+)
+
+
+def _snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "--directory",
+            str(workdir),
+            "--snakefile",
+            str(workdir / "Snakefile"),
+            *args,
+        ],
+        capture_output=True,
+        text=True,
+        cwd=workdir,
+    )
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory) -> Path:
+    workdir = tmp_path_factory.mktemp("pipeline") / "repo"
+    shutil.copytree(REPO, workdir, ignore=_IGNORE)
+    run = _snakemake(workdir, "--cores", "2")
+    assert run.returncode == 0, run.stderr[-4000:]
+    report = _snakemake(workdir, "--cores", "1", "--report", "results/report.html")
+    assert report.returncode == 0, report.stderr[-4000:]
+    return workdir
+
+
+def test_every_output_is_built(built):
+    missing = [p for p in EXPECTED_OUTPUTS if not (built / p).is_file()]
+    assert not missing
+    assert (built / "results" / "report.html").stat().st_size > 10_000
+
+
+def test_report_contains_every_figure_and_table(built):
+    html = (built / "results" / "report.html").read_text(errors="replace")
+    for output in EXPECTED_OUTPUTS:
+        assert Path(output).name in html, output
+
+
+def test_replication_table_holds(built):
+    table = pd.read_csv(built / "results" / "replication.csv")
+    assert list(table.columns) == [
+        "study",
+        "quantity",
+        "paper",
+        "replicated",
+        "unit",
+        "tolerance",
+        "within_tolerance",
+        "note",
+    ]
+    evaluated = table[table["within_tolerance"].notna()]
+    assert len(evaluated) >= 30
+    assert evaluated["within_tolerance"].astype(bool).all(), evaluated[~evaluated["within_tolerance"].astype(bool)]
+    not_built = table[table["within_tolerance"].isna()]
+    assert set(not_built["note"]) == {"not yet built"}
+
+
+def test_pipeline_is_up_to_date_after_a_build(built):
+    dry = _snakemake(built, "--cores", "1", "--dry-run")
+    assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr
+
+
+@pytest.mark.parametrize("notebook", sorted((REPO / "notebooks").glob("*.ipynb")), ids=lambda p: p.name)
+def test_notebook_executes(built, notebook):
+    nb = nbformat.read(notebook, as_version=4)
+    env = {
+        "HYDROMOUNT_RESULTS": str(built / "results"),
+        "HYDROMOUNT_FIGURES": str(built / "figures"),
+        "HYDROMOUNT_PARAMS": str(built / "params"),
+    }
+    old = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)  # the kernel inherits the environment
+    try:
+        nbclient.NotebookClient(
+            nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(notebook.parent)}}
+        ).execute()
+    finally:
+        for key, value in old.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
+    assert not errors
+
+
+def test_snakemake_lint_is_clean():
+    lint = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], capture_output=True, text=True, cwd=REPO)
+    assert lint.returncode == 0 and "Congratulations" in lint.stdout + lint.stderr, lint.stdout + lint.stderr
+
+
+def test_ruff_is_clean():
+    ruff = shutil.which("ruff", path=str(Path(sys.executable).parent)) or "ruff"
+    result = subprocess.run([ruff, "check", "src", "tests", "tools"], capture_output=True, text=True, cwd=REPO)
+    assert result.returncode == 0, result.stdout
