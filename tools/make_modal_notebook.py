@@ -1,3 +1,7 @@
+"""Write notebooks/modal_results.ipynb (run it after editing this file; the notebook is committed)."""
+
+from pathlib import Path
+
 import nbformat as nbf
 
 nb = nbf.v4.new_notebook()
@@ -22,7 +26,8 @@ FIGURES = Path(os.environ.get("HYDROMOUNT_FIGURES", "../figures"))
 PARAMS = Path(os.environ.get("HYDROMOUNT_PARAMS", "../params"))
 paper = paper_results()"""),
     md(
-        "## Table 3: rubber mount (6 DOF)\nReplicated natural frequency and damping ratio beside the printed ones; modes are matched by label."
+        "## Table 3: rubber mount (6 DOF)\n"
+        "Replicated natural frequency and damping ratio beside the printed ones; modes are matched by label."
     ),
     code("""def side_by_side(result_file, study):
     replicated = pd.read_csv(RESULTS / result_file)
@@ -36,7 +41,8 @@ side_by_side("table3_modes_rubber.csv", "table3_modes_rubber")"""),
     md("## Table 4: quasi-linear hydraulic mount D (7 DOF)"),
     code("""side_by_side("table4_modes_quasilinear.csv", "table4_modes_quasilinear")"""),
     md(
-        "## The inferred rubber damping b_r\nTable 2 omits b_r; this is the interval of b_r that reproduces Table 3's damping ratios."
+        "## The inferred rubber damping b_r\n"
+        "Table 2 omits b_r; this is the interval of b_r that reproduces Table 3's damping ratios."
     ),
     code("""pd.read_csv(RESULTS / "rubber_damping_inference.csv").round(2)"""),
     md("## Figs. 2 and 3: mode shapes"),
@@ -64,4 +70,4 @@ mount = mount_from_spec(load_mount(PARAMS / "mount_rubber.yaml"))
 modal_table(assemble(heavier, mount))[["index", "mode", "fn_hz", "zeta_pct", "dominant_dof"]].round(3)"""),
 ]
 nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-nbf.write(nb, "notebooks/modal_results.ipynb")
+nbf.write(nb, Path(__file__).resolve().parents[1] / "notebooks" / "modal_results.ipynb")
