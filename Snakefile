@@ -24,7 +24,9 @@ HYDROMOUNT = f"PYTHONPATH={workflow.basedir}/src {_PYTHON} -m hydromount"
 VEHICLE = config["vehicle"]
 RUBBER = config["mounts"]["rubber"]
 QUASI_LINEAR = config["mounts"]["quasi_linear"]
+DIRECT_INVERSION = config["mounts"]["direct_inversion"]
 PAPER = config["paper_results"]
+NOTES = config["replication_notes"]
 
 
 rule all:
@@ -35,6 +37,11 @@ rule all:
         "results/rubber_damping_inference.csv",
         "figures/fig2_engine_bounce_mode.png",
         "figures/fig3_coupled_modes.png",
+        "results/mount_D_dynamic_stiffness.csv",
+        "results/fig4_accelerance.csv",
+        "figures/fig4_accelerance.png",
+        "results/fig9_displacement_spectra.csv",
+        "figures/fig9_displacement_spectra.png",
         "results/replication.csv",
 
 
@@ -162,12 +169,122 @@ rule fig3_coupled_modes:
         " --title '{params.title}' --out {output} 2> {log}"
 
 
+rule mount_D_dynamic_stiffness:
+    input:
+        mount=QUASI_LINEAR,
+    output:
+        report("results/mount_D_dynamic_stiffness.csv", caption="report/mount_D_stiffness.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/mount_D_dynamic_stiffness.log",
+    benchmark:
+        "benchmarks/mount_D_dynamic_stiffness.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        # The table spans 0.5-60 Hz so that the 1-50 Hz FRFs interpolate, never extrapolate.
+        "{params.hydromount} stiffness --mount {input.mount} --freq-min-hz 0.5 --freq-max-hz 60"
+        " --freq-step-hz 0.25 --amplitude-pp-mm 2 --out {output} 2> {log}"
+
+
+rule fig4_accelerance:
+    input:
+        vehicle=VEHICLE,
+        rubber=RUBBER,
+        quasi_linear=QUASI_LINEAR,
+        direct_inversion=DIRECT_INVERSION,
+        table="results/mount_D_dynamic_stiffness.csv",
+    output:
+        report("results/fig4_accelerance.csv", caption="report/fig4_data.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+        grid=lambda wildcards: "--freq-min-hz {freq_min_hz} --freq-max-hz {freq_max_hz} --freq-step-hz {freq_step_hz}".format(
+            **config["fig4"]
+        ),
+    log:
+        "logs/fig4_accelerance.log",
+    benchmark:
+        "benchmarks/fig4_accelerance.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} frf --vehicle {input.vehicle} --mount rubber={input.rubber}"
+        " --mount quasi_linear={input.quasi_linear} --mount direct_inversion={input.direct_inversion}"
+        " --pair engine:engine --pair front_body:front_wheel --quantity accelerance {params.grid}"
+        " --out {output} 2> {log}"
+
+
+rule fig4_figure:
+    input:
+        "results/fig4_accelerance.csv",
+    output:
+        report("figures/fig4_accelerance.png", caption="report/fig4.rst", category="Figures"),
+    params:
+        hydromount=HYDROMOUNT,
+        title="Fig. 4: accelerance spectra, rubber vs hydraulic mount D",
+    log:
+        "logs/fig4_figure.log",
+    benchmark:
+        "benchmarks/fig4_figure.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} plot-frf --frf {input} --title '{params.title}' --out {output} 2> {log}"
+
+
+rule fig9_displacement_spectra:
+    input:
+        vehicle=VEHICLE,
+        rubber=RUBBER,
+        quasi_linear=QUASI_LINEAR,
+    output:
+        report("results/fig9_displacement_spectra.csv", caption="report/fig9_data.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+        settings=lambda wildcards: (
+            "--force-amplitude-n {force_amplitude_n} --force-freq-hz {force_freq_hz} --duration-s {duration_s}"
+            " --sample-rate-hz {sample_rate_hz} --window {window}"
+        ).format(**config["fig9"]),
+    log:
+        "logs/fig9_displacement_spectra.log",
+    benchmark:
+        "benchmarks/fig9_displacement_spectra.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} spectra --vehicle {input.vehicle} --mount rubber={input.rubber}"
+        " --mount quasi_linear={input.quasi_linear} --force-dof engine {params.settings} --out {output} 2> {log}"
+
+
+rule fig9_figure:
+    input:
+        "results/fig9_displacement_spectra.csv",
+    output:
+        report("figures/fig9_displacement_spectra.png", caption="report/fig9.rst", category="Figures"),
+    params:
+        hydromount=HYDROMOUNT,
+        title="Fig. 9: displacement spectra, 1000 N engine force at 10 Hz",
+    log:
+        "logs/fig9_figure.log",
+    benchmark:
+        "benchmarks/fig9_figure.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} plot-spectra --spectra {input} --dof engine --dof front_body --dof front_wheel"
+        " --dof center_body --dof rear_body --dof rear_wheel --title '{params.title}' --out {output} 2> {log}"
+
+
 rule replication:
     input:
         paper=PAPER,
+        notes=NOTES,
         table1="results/table1_models.csv",
         table3="results/table3_modes_rubber.csv",
         table4="results/table4_modes_quasilinear.csv",
+        fig4="results/fig4_accelerance.csv",
+        fig9="results/fig9_displacement_spectra.csv",
     output:
         report("results/replication.csv", caption="report/replication.rst", category="Replication"),
     params:
@@ -181,4 +298,5 @@ rule replication:
     shell:
         "{params.hydromount} replicate --paper {input.paper} --result table1_models={input.table1}"
         " --result table3_modes_rubber={input.table3} --result table4_modes_quasilinear={input.table4}"
-        " --out {output} 2> {log}"
+        " --result fig4_accelerance={input.fig4} --result fig9_displacement_spectra={input.fig9}"
+        " --notes {input.notes} --out {output} 2> {log}"

@@ -36,3 +36,84 @@ text_modal_claims:
   ratios:
     - {quantity: zeta ratio coupled mode II / engine bounce, numerator: Coupled mode II (out of phase), denominator: Engine bounce, paper: 4, tolerance: 0.5}
     - {quantity: zeta ratio coupled mode I / engine bounce, numerator: Coupled mode I (in phase), denominator: Engine bounce, paper: 20, tolerance: 5}
+# Claims the text makes about figures. `kind` says how the replicated value is read off the
+# study's tidy table (src/hydromount/studies/claims.py). A claim with `paper` and `tolerance` is a
+# printed number; a claim with `threshold` is a qualitative statement ("controls", "affected")
+# that we hold to the stated minimum (the threshold is ours, not the paper's).
+# "around N Hz": the text calls the same pitch resonance "around 16 Hz" (Fig. 4) and "around
+# 15 Hz" (Fig. 9), so "around" carries at least 1 Hz of slack: tolerance 1 Hz.
+fig4_accelerance:
+  source: Fig. 4 and the text about it
+  claims:
+    - quantity: "Fig. 4(a) engine bounce resonance (rubber): peak frequency"
+      text: "the hydraulic mount sufficiently controls the engine bounce resonance around 8 Hz in Fig. 4(a)"
+      kind: peak_frequency
+      select: {response: engine, excitation: engine, mount: rubber}
+      band_hz: [5.0, 12.0]
+      paper: 8
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 4(a) engine bounce resonance: reduction by the quasi-linear hydraulic mount"
+      text: "sufficiently controls the engine bounce resonance"
+      kind: peak_reduction
+      select: {response: engine, excitation: engine}
+      reference_mount: rubber
+      mount: quasi_linear
+      band_hz: [5.0, 12.0]
+      threshold: 10
+      unit: dB
+    - quantity: "Fig. 4(b) vehicle pitch resonance (rubber): peak frequency"
+      text: "as well as the vehicle pitch resonance around 16 Hz in Fig. 4(b)"
+      kind: peak_frequency
+      select: {response: front_body, excitation: front_wheel, mount: rubber}
+      band_hz: [13.0, 18.0]
+      paper: 16
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 4(b) vehicle pitch resonance: reduction by the quasi-linear hydraulic mount"
+      text: "as well as the vehicle pitch resonance around 16 Hz in Fig. 4(b)"
+      kind: peak_reduction
+      select: {response: front_body, excitation: front_wheel}
+      reference_mount: rubber
+      mount: quasi_linear
+      band_hz: [13.0, 18.0]
+      threshold: 6
+      unit: dB
+fig9_displacement_spectra:
+  source: Fig. 9 and the text about it
+  claims:
+    - quantity: "Fig. 9 engine bounce resonance (rubber), engine spectrum: peak frequency"
+      text: "the engine bounce resonance at 8.4 Hz (with rubber mount)"
+      kind: peak_frequency
+      select: {dof: engine, mount: rubber}
+      band_hz: [6.0, 9.7]
+      paper: 8.4
+      tolerance: 0.05
+      unit: Hz
+    - quantity: "Fig. 9 engine bounce resonance: reduction by the quasi-linear hydraulic mount"
+      text: "is reduced up to 40 dB by using the hydraulic mount"
+      kind: peak_reduction
+      select: {dof: engine}
+      reference_mount: rubber
+      mount: quasi_linear
+      band_hz: [6.0, 9.7]
+      paper: 40
+      tolerance: 5
+      unit: dB
+    - quantity: "Fig. 9 vehicle pitch resonance (rubber), front body spectrum: peak frequency"
+      text: "the vehicle pitch resonance around 15 Hz"
+      kind: peak_frequency
+      select: {dof: front_body, mount: rubber}
+      band_hz: [13.0, 17.0]
+      paper: 15
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 9 vehicle pitch resonance: change of the front body level by the hydraulic mount"
+      text: "is also affected due to a coupling between hydraulic mount and other vehicle components"
+      kind: peak_reduction
+      select: {dof: front_body}
+      reference_mount: rubber
+      mount: quasi_linear
+      band_hz: [13.0, 17.0]
+      threshold: 3
+      unit: dB

@@ -25,6 +25,11 @@ EXPECTED_OUTPUTS = [
     "results/replication.csv",
     "figures/fig2_engine_bounce_mode.png",
     "figures/fig3_coupled_modes.png",
+    "results/mount_D_dynamic_stiffness.csv",
+    "results/fig4_accelerance.csv",
+    "figures/fig4_accelerance.png",
+    "results/fig9_displacement_spectra.csv",
+    "figures/fig9_displacement_spectra.png",
 ]
 _IGNORE = shutil.ignore_patterns(
     ".venv",
@@ -96,10 +101,20 @@ def test_replication_table_holds(built):
         "note",
     ]
     evaluated = table[table["within_tolerance"].notna()]
-    assert len(evaluated) >= 30
-    assert evaluated["within_tolerance"].astype(bool).all(), evaluated[~evaluated["within_tolerance"].astype(bool)]
+    assert len(evaluated) >= 40
+    # A row may fail only if it says so and why (data/replication_notes.yaml, paper_notes.md).
+    failed = evaluated[~evaluated["within_tolerance"].astype(bool)]
+    assert failed["note"].str.contains("not replicated").all(), failed
+    assert len(failed) <= 2, failed
     not_built = table[table["within_tolerance"].isna()]
     assert set(not_built["note"]) == {"not yet built"}
+
+
+def test_fig4_table_is_tidy(built):
+    table = pd.read_csv(built / "results" / "fig4_accelerance.csv")
+    assert {"response", "excitation", "mount", "freq_hz", "re", "im", "mag_db"} <= set(table.columns)
+    assert set(table["mount"]) == {"rubber", "quasi_linear", "direct_inversion"}
+    assert table["freq_hz"].min() == 1.0 and table["freq_hz"].max() == pytest.approx(50.0)
 
 
 def test_pipeline_is_up_to_date_after_a_build(built):

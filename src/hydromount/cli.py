@@ -37,12 +37,58 @@ def _read_csv(path: str):
 # ---- subcommands ----------------------------------------------------------------------------------
 
 
+def _lumped_network(vehicle: str, mount: str):
+    """The assembled network, refusing a dynamic-stiffness table (it has no modes or time response)."""
+    from hydromount.model import load_network
+
+    network = load_network(vehicle, mount)
+    if network.complex_elements:
+        raise UsageError(f"{mount}: type: a dynamic-stiffness table has no modes or time response; use 'frf'")
+    return network
+
+
+def _frequencies(args):
+    from hydromount.studies.responses import frequency_grid
+
+    try:
+        return frequency_grid(args.freq_min_hz, args.freq_max_hz, args.freq_step_hz)
+    except ValueError as exc:
+        raise UsageError(f"--freq-min-hz/--freq-max-hz/--freq-step-hz: {exc}") from None
+
+
+def _mount_files(args) -> dict[str, str]:
+    mounts = dict(args.mount)
+    if len(mounts) != len(args.mount):
+        raise UsageError("--mount: each LABEL may be given once")
+    return mounts
+
+
+def _check_dofs(vehicle: str, mounts: dict[str, str], option: str, dofs: list[str], freq_hz=None) -> None:
+    """Every named DOF exists in every model, and every table covers the frequencies asked for."""
+    from hydromount.model import load_network
+
+    for label, mount in mounts.items():
+        network = load_network(vehicle, mount)
+        unknown = [d for d in dofs if d not in network.dof_names]
+        if unknown:
+            raise UsageError(
+                f"{option}: no DOF {', '.join(map(repr, unknown))} in the model with mount {label!r}; "
+                f"DOFs are: {', '.join(network.dof_names)}"
+            )
+        for element in network.complex_elements:
+            table_range = element.valid_range_hz
+            if freq_hz is not None and (freq_hz.min() < table_range[0] - 1e-9 or freq_hz.max() > table_range[1] + 1e-9):
+                raise UsageError(
+                    f"{mount}: table: covers {table_range[0]:g}-{table_range[1]:g} Hz, "
+                    f"asked for {freq_hz.min():g}-{freq_hz.max():g} Hz (no extrapolation)"
+                )
+
+
 def cmd_modal(args) -> None:
     from hydromount.io import write_csv
-    from hydromount.model import load_network
     from hydromount.studies.modal_tables import modal_table, mode_shape_table
 
-    network = load_network(args.vehicle, args.mount)
+    network = _lumped_network(args.vehicle, args.mount)
     table = modal_table(network)
     shapes = mode_shape_table(network) if args.shapes else None
     write_csv(table, args.out)
@@ -94,20 +140,86 @@ def cmd_modeshape_figure(args) -> None:
     save_figure(fig, args.out)
 
 
+def cmd_stiffness(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.params import load_mount
+    from hydromount.studies.responses import stiffness_table
+
+    freq_hz = _frequencies(args)
+    if load_mount(args.mount).type == "dynamic_stiffness_table":
+        raise UsageError(f"{args.mount}: type: already a dynamic-stiffness table")
+    if any(not a > 0 for a in args.amplitude_pp_mm):
+        raise UsageError("--amplitude-pp-mm: must be positive")
+    write_csv(stiffness_table(args.mount, freq_hz, args.amplitude_pp_mm), args.out)
+
+
+def cmd_frf(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.studies.responses import frf_table
+
+    freq_hz = _frequencies(args)
+    mounts = _mount_files(args)
+    pairs = [tuple(p.split(":", 1)) if ":" in p else (p, p) for p in args.pair]
+    _check_dofs(args.vehicle, mounts, "--pair", sorted({d for pair in pairs for d in pair}), freq_hz)
+    write_csv(frf_table(args.vehicle, mounts, pairs, freq_hz, args.quantity), args.out)
+
+
+def cmd_spectra(args) -> None:
+    from hydromount.analysis.spectra import WINDOWS
+    from hydromount.analysis.transient import HarmonicForce
+    from hydromount.io import write_csv
+    from hydromount.studies.responses import SpectrumSettings, displacement_spectra
+
+    mounts = _mount_files(args)
+    for mount in mounts.values():
+        _lumped_network(args.vehicle, mount)
+    _check_dofs(args.vehicle, mounts, "--force-dof", [args.force_dof])
+    if not (args.duration_s > 0 and args.sample_rate_hz > 0 and args.force_freq_hz > 0):
+        raise UsageError("--duration-s, --sample-rate-hz and --force-freq-hz must be positive")
+    if args.force_freq_hz >= args.sample_rate_hz / 2:
+        raise UsageError(
+            f"--force-freq-hz {args.force_freq_hz:g} is above the Nyquist frequency {args.sample_rate_hz / 2:g}"
+        )
+    if args.window not in WINDOWS:
+        raise UsageError(f"--window: one of {', '.join(WINDOWS)}")
+    force = HarmonicForce(args.force_dof, args.force_amplitude_n, args.force_freq_hz)
+    settings = SpectrumSettings(args.duration_s, args.sample_rate_hz, args.window)
+    write_csv(displacement_spectra(args.vehicle, mounts, force, settings), args.out)
+
+
+def cmd_plot_frf(args) -> None:
+    from hydromount.plots import frf_figure, save_figure
+
+    save_figure(frf_figure(_read_csv(args.frf), args.title), args.out)
+
+
+def cmd_plot_spectra(args) -> None:
+    from hydromount.plots import save_figure, spectra_figure
+
+    table = _read_csv(args.spectra)
+    try:
+        fig = spectra_figure(table, args.dof or None, args.title)
+    except KeyError as exc:
+        raise UsageError(f"{args.spectra}: {exc.args[0]}") from None
+    save_figure(fig, args.out)
+
+
 def cmd_replicate(args) -> None:
     from hydromount.io import write_csv
     from hydromount.paper import paper_results
+    from hydromount.params import read_yaml_mapping
     from hydromount.replication import build_replication
 
     results = {name: _read_csv(path) for name, path in args.result}
-    write_csv(build_replication(paper_results(args.paper), results), args.out)
+    notes = read_yaml_mapping(args.notes) if args.notes else {}
+    write_csv(build_replication(paper_results(args.paper), results, notes), args.out)
 
 
 # ---- parser ---------------------------------------------------------------------------------------
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from hydromount.paper import PAPER_RESULTS_FILE
+    from hydromount.paper import PAPER_RESULTS_FILE, REPLICATION_NOTES_FILE
 
     parser = argparse.ArgumentParser(
         prog="hydromount",
@@ -179,6 +291,103 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="image file (PNG, PDF or SVG by extension)")
     p.set_defaults(run=cmd_modeshape_figure)
 
+    def freq_options(p, fmin=1.0, fmax=50.0, step=0.05):
+        p.add_argument("--freq-min-hz", type=float, default=fmin, help="lowest frequency [Hz] (default: %(default)s)")
+        p.add_argument("--freq-max-hz", type=float, default=fmax, help="highest frequency [Hz] (default: %(default)s)")
+        p.add_argument("--freq-step-hz", type=float, default=step, help="resolution [Hz] (default: %(default)s)")
+
+    def mount_list(p):
+        p.add_argument("--vehicle", required=True, help="vehicle parameter file")
+        p.add_argument(
+            "--mount",
+            action="append",
+            type=_key_value,
+            required=True,
+            metavar="LABEL=FILE",
+            help="a mount file (rubber, quasi_linear or dynamic_stiffness_table) and the label it gets "
+            "in the output; repeat to compare mounts",
+        )
+
+    p = sub.add_parser(
+        "stiffness",
+        help="blocked dynamic stiffness of a linear mount (test rig)",
+        description="Dynamic stiffness K*(f) of a mount on a virtual test rig with the base blocked, "
+        "in the table format the direct-inversion method reads "
+        "(freq_hz, amplitude_pp_mm, re_N_per_m, im_N_per_m, ...).",
+    )
+    p.add_argument("--mount", required=True, help="mount parameter file")
+    freq_options(p, step=0.25)
+    p.add_argument(
+        "--amplitude-pp-mm",
+        type=float,
+        action="append",
+        default=None,
+        help="peak-to-peak excitation [mm]; repeatable (default: 2)",
+    )
+    p.add_argument("--out", required=True, help="CSV output")
+    p.set_defaults(run=cmd_stiffness)
+
+    p = sub.add_parser(
+        "frf",
+        help="frequency response functions (Fig. 4)",
+        description="Receptance, mobility or accelerance between DOFs of the assembled model, "
+        "for one or several mounts. Tidy CSV: response,excitation,mount,quantity,"
+        "freq_hz,re,im,mag_db (dB re 1 SI unit: m/N, (m/s)/N or (m/s^2)/N).",
+    )
+    mount_list(p)
+    p.add_argument(
+        "--pair",
+        action="append",
+        default=None,
+        metavar="RESPONSE:EXCITATION",
+        help="response DOF and force DOF (e.g. front_body:front_wheel); repeatable (default: engine:engine)",
+    )
+    p.add_argument(
+        "--quantity",
+        choices=["receptance", "mobility", "accelerance"],
+        default="accelerance",
+        help="FRF type (default: %(default)s)",
+    )
+    freq_options(p)
+    p.add_argument("--out", required=True, help="CSV output")
+    p.set_defaults(run=cmd_frf)
+
+    p = sub.add_parser(
+        "spectra",
+        help="displacement spectra under a harmonic force (Fig. 9)",
+        description="Exact time response to F sin(2 pi f t) switched on at t = 0 with the vehicle "
+        "at rest, then the amplitude spectrum of every DOF's displacement over the whole "
+        "record. Tidy CSV: mount,dof,freq_hz,amplitude_m,mag_db (dB re 1 mm).",
+    )
+    mount_list(p)
+    p.add_argument("--force-dof", default="engine", help="DOF the force acts on (default: %(default)s)")
+    p.add_argument("--force-amplitude-n", type=float, default=1000.0, help="force amplitude [N] (default: %(default)s)")
+    p.add_argument("--force-freq-hz", type=float, default=10.0, help="force frequency [Hz] (default: %(default)s)")
+    p.add_argument("--duration-s", type=float, default=20.0, help="record length [s] (default: %(default)s)")
+    p.add_argument("--sample-rate-hz", type=float, default=200.0, help="sampling rate [Hz] (default: %(default)s)")
+    p.add_argument("--window", default="rectangular", help="rectangular or hann (default: %(default)s)")
+    p.add_argument("--out", required=True, help="CSV output")
+    p.set_defaults(run=cmd_spectra)
+
+    p = sub.add_parser(
+        "plot-frf",
+        help="plot an FRF table (Fig. 4)",
+        description="One panel per response/excitation pair in the CSV, one line per mount.",
+    )
+    p.add_argument("--frf", required=True, help="CSV from 'hydromount frf'")
+    p.add_argument("--title", default="", help="figure title")
+    p.add_argument("--out", required=True, help="image file")
+    p.set_defaults(run=cmd_plot_frf)
+
+    p = sub.add_parser(
+        "plot-spectra", help="plot displacement spectra (Fig. 9)", description="One panel per DOF, one line per mount."
+    )
+    p.add_argument("--spectra", required=True, help="CSV from 'hydromount spectra'")
+    p.add_argument("--dof", action="append", help="DOF to plot; repeatable (default: every DOF all mounts share)")
+    p.add_argument("--title", default="", help="figure title")
+    p.add_argument("--out", required=True, help="image file")
+    p.set_defaults(run=cmd_plot_spectra)
+
     p = sub.add_parser(
         "replicate",
         help="paper vs replication table",
@@ -193,6 +402,11 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="STUDY=CSV",
         help="a result table, by study name (e.g. table3_modes_rubber=results/...csv); repeatable",
     )
+    p.add_argument(
+        "--notes",
+        default=str(REPLICATION_NOTES_FILE),
+        help="our explanations of differences, by quantity (default: %(default)s; '' for none)",
+    )
     p.add_argument("--out", required=True, help="CSV output")
     p.set_defaults(run=cmd_replicate)
     return parser
@@ -200,6 +414,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if getattr(args, "amplitude_pp_mm", "") is None:
+        args.amplitude_pp_mm = [2.0]
+    if getattr(args, "pair", "") is None:
+        args.pair = ["engine:engine"]
     try:
         args.run(args)
     except ParameterErrors as exc:

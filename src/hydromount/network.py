@@ -12,6 +12,7 @@ The equations of motion of the assembled network are M x'' + C x' + K x = f, x u
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,11 +50,32 @@ class VoigtElement:
 
 
 @dataclass(frozen=True)
+class ComplexStiffnessElement:
+    """A massless two-terminal element given by its complex dynamic stiffness K*(f) [N/m].
+
+    This is how the direct-inversion method brings a measured mount into the vehicle: the same
+    force ``K*(f) (x_a - x_b)`` acts on both ends (the paper's F_T ~= F). ``stiffness`` maps an
+    array of frequencies [Hz] to complex stiffnesses [N/m]. Such an element exists only in the
+    frequency domain: a network that has one has no modes and no time response.
+    """
+
+    name: str
+    symbol: str
+    a: str
+    b: str
+    stiffness: Callable[[np.ndarray], np.ndarray]
+    valid_range_hz: tuple[float, float] = (0.0, float("inf"))
+    """Frequencies [Hz] where ``stiffness`` is defined (a table's range: no extrapolation)."""
+    owner: str = "mount"
+
+
+@dataclass(frozen=True)
 class MountContribution:
     """What a mount sub-system adds to the network: internal nodes and elements."""
 
     nodes: tuple[Node, ...] = ()
     elements: tuple[VoigtElement, ...] = ()
+    complex_elements: tuple[ComplexStiffnessElement, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -69,6 +91,7 @@ class Network:
     elements: tuple[VoigtElement, ...]
     mount_kind: str = ""
     mount_name: str = ""
+    complex_elements: tuple[ComplexStiffnessElement, ...] = ()
     mass_matrix: np.ndarray = field(init=False, repr=False)
     damping_matrix: np.ndarray = field(init=False, repr=False)
     stiffness_matrix: np.ndarray = field(init=False, repr=False)
@@ -82,22 +105,21 @@ class Network:
         mass = np.diag([node.mass_kg for node in self.nodes]).astype(float)
         damping = np.zeros((n, n))
         stiffness = np.zeros((n, n))
-        for element in self.elements:
+        for element in (*self.elements, *self.complex_elements):
             for node in (element.a, element.b):
                 if node != GROUND and node not in index:
                     raise ValueError(f"element {element.name!r} names unknown node {node!r}")
-            ends = [index[node] for node in (element.a, element.b) if node != GROUND]
-            # Stamp the 2x2 (or 1x1 to ground) element matrix [[1, -1], [-1, 1]] * coefficient.
-            for matrix, value in ((stiffness, element.stiffness_N_per_m), (damping, element.damping_Ns_per_m)):
-                for i in ends:
-                    matrix[i, i] += value
-                if len(ends) == 2:
-                    i, j = ends
-                    matrix[i, j] -= value
-                    matrix[j, i] -= value
+        for element in self.elements:
+            ends = self.element_ends(element)
+            stamp_two_terminal(stiffness, ends, element.stiffness_N_per_m)
+            stamp_two_terminal(damping, ends, element.damping_Ns_per_m)
         object.__setattr__(self, "mass_matrix", mass)
         object.__setattr__(self, "damping_matrix", damping)
         object.__setattr__(self, "stiffness_matrix", stiffness)
+
+    def element_ends(self, element) -> list[int]:
+        """Matrix rows of an element's ends (one row for an element to ground)."""
+        return [self.index(node) for node in (element.a, element.b) if node != GROUND]
 
     @property
     def dof_names(self) -> tuple[str, ...]:
@@ -117,6 +139,19 @@ class Network:
 
     def node(self, name: str) -> Node:
         return self.nodes[self.index(name)]
+
+
+def stamp_two_terminal(matrix: np.ndarray, ends: list[int], value) -> None:
+    """Add a two-terminal element's [[1, -1], [-1, 1]] * value (or [value] to ground) in place.
+
+    ``matrix`` may carry leading batch axes (one matrix per frequency) with ``value`` broadcast
+    over them."""
+    for i in ends:
+        matrix[..., i, i] += value
+    if len(ends) == 2:
+        i, j = ends
+        matrix[..., i, j] -= value
+        matrix[..., j, i] -= value
 
 
 def vehicle_nodes(vehicle: VehicleSpec) -> tuple[Node, ...]:
@@ -141,4 +176,5 @@ def assemble(vehicle: VehicleSpec, mount) -> Network:
         elements=vehicle_elements(vehicle) + contribution.elements,
         mount_kind=mount.kind,
         mount_name=mount.name,
+        complex_elements=contribution.complex_elements,
     )

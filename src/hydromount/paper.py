@@ -9,6 +9,7 @@ from pathlib import Path
 from hydromount.params import read_yaml_mapping
 
 PAPER_RESULTS_FILE = Path(__file__).resolve().parents[2] / "data" / "paper_results.yaml"
+REPLICATION_NOTES_FILE = PAPER_RESULTS_FILE.with_name("replication_notes.yaml")
 
 
 @lru_cache(maxsize=4)

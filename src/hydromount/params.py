@@ -15,8 +15,11 @@ Two kinds of file exist so far:
 
 from __future__ import annotations
 
+import csv
 import difflib
+import math
 import typing
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -155,12 +158,41 @@ class QuasiLinearMountSpec(_Frozen):
     m_ie: Mass_kg
 
 
+@dataclass(frozen=True)
+class StiffnessTable:
+    """A complex dynamic stiffness K*(f) at one excitation amplitude, SI, frequencies ascending."""
+
+    path: str
+    amplitude_pp_m: float
+    freq_hz: tuple[float, ...]
+    stiffness_N_per_m: tuple[complex, ...]
+
+
+class StiffnessTableMountSpec(_Frozen):
+    """A mount known only by its blocked dynamic stiffness table (the direct-inversion method).
+
+    ``table`` is a CSV with columns ``freq_hz, amplitude_pp_mm, re_N_per_m, im_N_per_m`` (a path
+    relative to the mount file); the rows at ``amplitude_pp`` (peak-to-peak) are used and
+    interpolated linearly in frequency. ``stiffness_table`` is filled in by :func:`load_mount`.
+    """
+
+    type: Literal["dynamic_stiffness_table"]
+    name: str
+    source: str = ""
+    table: str
+    amplitude_pp: PositiveLength_m
+    stiffness_table: StiffnessTable | None = None
+
+
 MOUNT_SPEC_BY_TYPE: dict[str, type[_Frozen]] = {
     "rubber": RubberMountSpec,
     "quasi_linear": QuasiLinearMountSpec,
+    "dynamic_stiffness_table": StiffnessTableMountSpec,
 }
 
-MountSpec = RubberMountSpec | QuasiLinearMountSpec
+MountSpec = RubberMountSpec | QuasiLinearMountSpec | StiffnessTableMountSpec
+
+STIFFNESS_TABLE_COLUMNS = ("freq_hz", "amplitude_pp_mm", "re_N_per_m", "im_N_per_m")
 
 
 # ---- YAML reading ---------------------------------------------------------------------------------
@@ -312,4 +344,63 @@ def load_mount(path: Path | str) -> MountSpec:
                 )
             ]
         )
-    return _validate(MOUNT_SPEC_BY_TYPE[mount_type], data, path)
+    if "stiffness_table" in data:
+        raise ParameterErrors([ParameterError(path, "stiffness_table", "unknown key (it is read from 'table')")])
+    spec = _validate(MOUNT_SPEC_BY_TYPE[mount_type], data, path)
+    if isinstance(spec, StiffnessTableMountSpec):
+        table_path = (path.parent / spec.table).resolve()
+        spec = spec.model_copy(update={"stiffness_table": read_stiffness_table(table_path, spec.amplitude_pp, path)})
+    return spec
+
+
+def read_stiffness_table(table_path: Path, amplitude_pp_m: float, referenced_from: Path | str) -> StiffnessTable:
+    """Read the rows of a dynamic-stiffness CSV at one peak-to-peak amplitude [m].
+
+    Errors name the CSV file, the row and the column; a missing file is reported against the
+    mount file's ``table`` key."""
+    if not table_path.is_file():
+        raise ParameterErrors([ParameterError(referenced_from, "table", f"no such file: {table_path}")])
+    with table_path.open(newline="", encoding="utf-8") as handle:
+        reader = csv.DictReader(handle)
+        missing = [c for c in STIFFNESS_TABLE_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise ParameterErrors(
+                [
+                    ParameterError(
+                        table_path,
+                        "columns",
+                        f"missing column(s) {', '.join(missing)}; expected {', '.join(STIFFNESS_TABLE_COLUMNS)}",
+                    )
+                ]
+            )
+        rows = []
+        for line, row in enumerate(reader, start=2):
+            values = []
+            for column in STIFFNESS_TABLE_COLUMNS:
+                try:
+                    value = float(row[column])
+                except (TypeError, ValueError):
+                    raise ParameterErrors(
+                        [ParameterError(table_path, f"line {line}.{column}", f"not a number: {row[column]!r}")]
+                    ) from None
+                if not math.isfinite(value):
+                    raise ParameterErrors([ParameterError(table_path, f"line {line}.{column}", "is not finite")])
+                values.append(value)
+            rows.append(values)
+    amplitude_mm = amplitude_pp_m * 1e3
+    selected = sorted((f, complex(re, im)) for f, a, re, im in rows if math.isclose(a, amplitude_mm, rel_tol=1e-6))
+    if len(selected) < 2:
+        available = sorted({a for _, a, _, _ in rows})
+        raise ParameterErrors(
+            [
+                ParameterError(
+                    table_path,
+                    "amplitude_pp_mm",
+                    f"fewer than 2 rows at {amplitude_mm:g} mm; amplitudes are {available}",
+                )
+            ]
+        )
+    freqs = [f for f, _ in selected]
+    if any(b <= a for a, b in zip(freqs, freqs[1:], strict=False)):
+        raise ParameterErrors([ParameterError(table_path, "freq_hz", f"repeated frequency at {amplitude_mm:g} mm")])
+    return StiffnessTable(str(table_path), amplitude_pp_m, tuple(freqs), tuple(k for _, k in selected))

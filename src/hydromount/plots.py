@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")  # no screen: figures are files
 
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from hydromount.io import write_with  # noqa: E402
@@ -115,3 +116,86 @@ def save_figure(fig: plt.Figure, target: Path | str) -> None:
     suffix = Path(target).suffix.lstrip(".") or "png"
     write_with(lambda tmp: fig.savefig(tmp, format=suffix, bbox_inches="tight"), target)
     plt.close(fig)
+
+
+# Line styles follow the paper's keys: Fig. 4 "—" rubber, "- · -" quasi-linear, "· · ·" direct
+# inversion; Fig. 9 "—" rubber, "- - -" quasi-linear.
+MOUNT_STYLES = {
+    "rubber": {"color": "black", "ls": "-", "lw": 1.1, "label": "rubber mount"},
+    "quasi_linear": {"color": "#1f5fa8", "ls": "-.", "lw": 1.2, "label": "hydraulic, quasi-linear"},
+    "direct_inversion": {"color": "#c0392b", "ls": ":", "lw": 1.6, "label": "hydraulic, direct inversion"},
+}
+QUANTITY_AXIS = {
+    "receptance": "receptance [dB re 1 m/N]",
+    "mobility": "mobility [dB re 1 (m/s)/N]",
+    "accelerance": "accelerance [dB re 1 (m/s²)/N]",
+}
+
+
+def _style(mount: str, **override) -> dict:
+    style = dict(MOUNT_STYLES.get(mount, {"ls": "-", "lw": 1.0, "label": mount}))
+    style.update(override)
+    return style
+
+
+def frf_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
+    """One panel per (response, excitation) pair of a tidy FRF table, one line per mount."""
+    apply_style()
+    pairs = list(dict.fromkeys(zip(table["response"], table["excitation"], strict=True)))
+    fig, axes = plt.subplots(1, len(pairs), figsize=(5.0 * len(pairs), 3.8), squeeze=False)
+    for k, (ax, (response, excitation)) in enumerate(zip(axes[0], pairs, strict=True)):
+        panel = table[(table["response"] == response) & (table["excitation"] == excitation)]
+        for mount, rows in panel.groupby("mount", sort=False):
+            ax.plot(rows["freq_hz"], rows["mag_db"], **_style(mount))
+        ax.set_xlabel("frequency [Hz]")
+        ax.set_ylabel(QUANTITY_AXIS[panel["quantity"].iloc[0]])
+        ax.set_title(f"({chr(ord('a') + k)}) {response} / force on {excitation}")
+        ax.set_xlim(panel["freq_hz"].min(), panel["freq_hz"].max())
+        ax.grid(True, which="both", color="0.9", lw=0.5)
+        ax.legend(loc="best", frameon=False)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def spectra_figure(
+    table: pd.DataFrame, dofs: list[str] | None = None, title: str = "", freq_max_hz: float = 50.0
+) -> plt.Figure:
+    """One panel per DOF of a tidy displacement-spectrum table, one line per mount (dB re 1 mm)."""
+    apply_style()
+    mounts = list(dict.fromkeys(table["mount"]))
+    shared = [
+        d
+        for d in dict.fromkeys(table["dof"])
+        if all(((table["mount"] == m) & (table["dof"] == d)).any() for m in mounts)
+    ]
+    dofs = dofs or shared
+    missing = [d for d in dofs if d not in set(table["dof"])]
+    if missing:
+        raise KeyError(f"DOFs not in the table: {missing}; DOFs are: {sorted(set(table['dof']))}")
+    columns = 2
+    rows_count = int(np.ceil(len(dofs) / columns))
+    fig, axes = plt.subplots(rows_count, columns, figsize=(9.0, 2.3 * rows_count), squeeze=False, sharex=True)
+    for ax, dof in zip(axes.flat, dofs, strict=False):
+        for mount in mounts:
+            rows = table[
+                (table["mount"] == mount)
+                & (table["dof"] == dof)
+                & (table["freq_hz"] > 0)
+                & (table["freq_hz"] <= freq_max_hz)
+            ]
+            style = _style(mount, ls="--") if mount == "quasi_linear" else _style(mount)
+            ax.plot(rows["freq_hz"], rows["mag_db"], **style)
+        ax.set_title(dof.replace("_", " "))
+        ax.set_ylabel("dB re 1 mm")
+        ax.grid(True, color="0.9", lw=0.5)
+    for ax in axes.flat[len(dofs) :]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("frequency [Hz]")
+    axes.flat[0].legend(loc="best", frameon=False)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig

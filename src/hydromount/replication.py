@@ -94,6 +94,33 @@ def table1_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
     return rows
 
 
+def claim_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
+    """One row per claim about a figure: a printed number against its tolerance, or a qualitative
+    statement against the threshold we hold it to (then ``paper`` and ``tolerance`` are empty)."""
+    from hydromount.studies.claims import claim_value
+
+    rows = []
+    for claim in paper["claims"]:
+        value = claim_value(claim, table)
+        if "threshold" in claim:
+            row = _row(
+                study,
+                claim["quantity"],
+                np.nan,
+                value,
+                claim["unit"],
+                np.nan,
+                f'claim: "{claim["text"]}"; held to >= {claim["threshold"]} {claim["unit"]} (our threshold)',
+            )
+            row["within_tolerance"] = bool(value >= claim["threshold"])
+        else:
+            row = _row(
+                study, claim["quantity"], claim["paper"], value, claim["unit"], claim["tolerance"], f'"{claim["text"]}"'
+            )
+        rows.append(row)
+    return rows
+
+
 # study name -> (result tables it needs, builder)
 ROW_BUILDERS: dict[str, tuple[tuple[str, ...], Callable[..., list[dict]]]] = {
     "table1_models": (
@@ -110,6 +137,16 @@ ROW_BUILDERS: dict[str, tuple[tuple[str, ...], Callable[..., list[dict]]]] = {
             "table4_modes_quasilinear", p["table4_modes_quasilinear"], r["table4_modes_quasilinear"]
         ),
     ),
+    "fig4_accelerance": (
+        ("fig4_accelerance",),
+        lambda p, r: claim_rows("fig4_accelerance", p["fig4_accelerance"], r["fig4_accelerance"]),
+    ),
+    "fig9_displacement_spectra": (
+        ("fig9_displacement_spectra",),
+        lambda p, r: claim_rows(
+            "fig9_displacement_spectra", p["fig9_displacement_spectra"], r["fig9_displacement_spectra"]
+        ),
+    ),
     "text_modal_claims": (
         ("table3_modes_rubber", "table4_modes_quasilinear"),
         lambda p, r: ratio_rows(
@@ -119,10 +156,19 @@ ROW_BUILDERS: dict[str, tuple[tuple[str, ...], Callable[..., list[dict]]]] = {
 }
 
 
-def build_replication(paper: dict, results: dict[str, pd.DataFrame]) -> pd.DataFrame:
-    """All rows whose result tables are in ``results`` (keyed like :data:`ROW_BUILDERS`' needs)."""
+def build_replication(
+    paper: dict, results: dict[str, pd.DataFrame], notes: dict[str, str] | None = None
+) -> pd.DataFrame:
+    """All rows whose result tables are in ``results`` (keyed like :data:`ROW_BUILDERS`' needs).
+
+    ``notes`` (``data/replication_notes.yaml``) maps a row's quantity to our explanation of a
+    difference; it is appended to that row's note."""
     rows: list[dict] = []
     for needs, builder in ROW_BUILDERS.values():
         if all(name in results for name in needs):
             rows.extend(builder(paper, results))
+    for row in rows:
+        explanation = (notes or {}).get(row["quantity"])
+        if explanation:
+            row["note"] = f"{row['note']}; {explanation}" if row["note"] else explanation
     return pd.DataFrame(rows, columns=COLUMNS)

@@ -3,5 +3,6 @@
 from hydromount.mounts.base import MountSubsystem, mount_from_spec
 from hydromount.mounts.quasi_linear import QuasiLinearMount
 from hydromount.mounts.rubber import RubberMount
+from hydromount.mounts.stiffness_table import StiffnessTableMount
 
-__all__ = ["MountSubsystem", "QuasiLinearMount", "RubberMount", "mount_from_spec"]
+__all__ = ["MountSubsystem", "QuasiLinearMount", "RubberMount", "StiffnessTableMount", "mount_from_spec"]

@@ -31,6 +31,7 @@ def mount_from_spec(spec) -> MountSubsystem:
     """Build the mount sub-system that a validated mount spec describes."""
     from hydromount.mounts.quasi_linear import QuasiLinearMount
     from hydromount.mounts.rubber import RubberMount
+    from hydromount.mounts.stiffness_table import StiffnessTableMount
 
-    builders = {"rubber": RubberMount, "quasi_linear": QuasiLinearMount}
+    builders = {"rubber": RubberMount, "quasi_linear": QuasiLinearMount, "dynamic_stiffness_table": StiffnessTableMount}
     return builders[spec.type](spec)

@@ -1,0 +1,40 @@
+"""Amplitude spectra of sampled time responses (Figs. 9, 10).
+
+A record of N samples at rate fs is transformed with a window w; the single-sided amplitude
+spectrum is
+
+    |X_k| = 2 |sum_n w_n x_n e^{-2 pi i k n / N}| / sum_n w_n    (k > 0),
+
+scaled so that a sinusoid of amplitude a that falls on a bin reads a (coherent-gain correction).
+The spectrum of a record that starts at rest also contains the start-up transient, i.e. the
+natural frequencies it excites; that is why the paper's spectra show resonances at all.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+WINDOWS = ("rectangular", "hann")
+
+
+def window(name: str, n: int) -> np.ndarray:
+    if name == "rectangular":
+        return np.ones(n)
+    if name == "hann":
+        # Periodic (DFT-even) Hann: a sinusoid on a bin then reads its exact amplitude.
+        return 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / n)
+    raise ValueError(f"window must be one of {WINDOWS}, got {name!r}")
+
+
+def amplitude_spectrum(signal: np.ndarray, sample_rate_hz: float, window_name: str = "rectangular"):
+    """(freq_hz, amplitude) of ``signal`` along axis 0; amplitude in the signal's unit (peak)."""
+    signal = np.asarray(signal, dtype=float)
+    n = signal.shape[0]
+    w = window(window_name, n)
+    shape = (n,) + (1,) * (signal.ndim - 1)
+    spectrum = np.fft.rfft(signal * w.reshape(shape), axis=0)
+    amplitude = np.abs(spectrum) / w.sum()
+    amplitude[1:] *= 2.0
+    if n % 2 == 0:
+        amplitude[-1] /= 2.0  # the Nyquist bin has no mirror image
+    return np.fft.rfftfreq(n, d=1.0 / sample_rate_hz), amplitude

@@ -1,0 +1,131 @@
+"""Vehicle responses as tidy tables: FRFs (Fig. 4), displacement spectra (Fig. 9), and the blocked
+dynamic stiffness of a linear mount (the direct-inversion input)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hydromount.analysis.frf import frf, to_db
+from hydromount.analysis.spectra import amplitude_spectrum
+from hydromount.analysis.stiffness import blocked_dynamic_stiffness, magnitude_and_loss_angle
+from hydromount.analysis.transient import HarmonicForce, exact_response
+from hydromount.model import load_network
+from hydromount.mounts import mount_from_spec
+from hydromount.params import load_mount
+
+DB_REFERENCE = {"receptance": 1.0, "mobility": 1.0, "accelerance": 1.0}
+"""FRF dB references: 1 m/N, 1 (m/s)/N, 1 (m/s^2)/N."""
+DISPLACEMENT_DB_REFERENCE_M = 1e-3
+"""Fig. 9 plots displacement in dB re 1 mm."""
+
+
+def frequency_grid(freq_min_hz: float, freq_max_hz: float, freq_step_hz: float) -> np.ndarray:
+    """freq_min, freq_min + step, ..., freq_max (inclusive when it falls on the grid) [Hz]."""
+    if not 0 < freq_min_hz < freq_max_hz or freq_step_hz <= 0:
+        raise ValueError(f"need 0 < freq_min < freq_max and step > 0, got {freq_min_hz}, {freq_max_hz}, {freq_step_hz}")
+    count = int(np.floor((freq_max_hz - freq_min_hz) / freq_step_hz + 1e-9)) + 1
+    if count > 1_000_000:
+        raise ValueError(f"{count} frequencies is too many (limit 1e6)")
+    return freq_min_hz + freq_step_hz * np.arange(count)
+
+
+def frf_table(
+    vehicle_file: Path | str,
+    mount_files: dict[str, Path | str],
+    pairs: list[tuple[str, str]],
+    freq_hz: np.ndarray,
+    quantity: str = "accelerance",
+) -> pd.DataFrame:
+    """Tidy FRFs: response, excitation, mount, quantity, freq_hz, re, im, mag_db (dB re 1 SI unit)."""
+    frames = []
+    for label, mount_file in mount_files.items():
+        network = load_network(vehicle_file, mount_file)
+        for response, excitation in pairs:
+            values = frf(network, freq_hz, response, excitation, quantity)
+            frames.append(
+                pd.DataFrame(
+                    {
+                        "response": response,
+                        "excitation": excitation,
+                        "mount": label,
+                        "quantity": quantity,
+                        "freq_hz": freq_hz,
+                        "re": values.real,
+                        "im": values.imag,
+                        "mag_db": to_db(values, DB_REFERENCE[quantity]),
+                    }
+                )
+            )
+    return pd.concat(frames, ignore_index=True)
+
+
+@dataclass(frozen=True)
+class SpectrumSettings:
+    """How a time response becomes a spectrum (Fig. 9; paper_notes.md, A9).
+
+    The force starts at t = 0 with the vehicle at rest; the record [0, duration_s) is sampled at
+    sample_rate_hz and transformed whole (the start-up transient included) with ``window``."""
+
+    duration_s: float = 20.0
+    sample_rate_hz: float = 200.0
+    window: str = "rectangular"
+
+    def times_s(self) -> np.ndarray:
+        count = int(round(self.duration_s * self.sample_rate_hz))
+        return np.arange(count) / self.sample_rate_hz
+
+
+def displacement_spectra(
+    vehicle_file: Path | str, mount_files: dict[str, Path | str], force: HarmonicForce, settings: SpectrumSettings
+) -> pd.DataFrame:
+    """Tidy displacement spectra of every DOF: mount, dof, freq_hz, amplitude_m, mag_db (re 1 mm)."""
+    frames = []
+    for label, mount_file in mount_files.items():
+        network = load_network(vehicle_file, mount_file)
+        response = exact_response(network, force, settings.times_s())
+        freq_hz, amplitude = amplitude_spectrum(response.displacement_m, settings.sample_rate_hz, settings.window)
+        for k, dof in enumerate(network.dof_names):
+            frames.append(
+                pd.DataFrame(
+                    {
+                        "mount": label,
+                        "dof": dof,
+                        "freq_hz": freq_hz,
+                        "amplitude_m": amplitude[:, k],
+                        "mag_db": to_db(amplitude[:, k], DISPLACEMENT_DB_REFERENCE_M),
+                    }
+                )
+            )
+    return pd.concat(frames, ignore_index=True)
+
+
+def stiffness_table(mount_file: Path | str, freq_hz: np.ndarray, amplitudes_pp_mm: list[float]) -> pd.DataFrame:
+    """Blocked dynamic stiffness of a linear mount, in the table format direct inversion reads.
+
+    ``re_N_per_m, im_N_per_m`` are the driving-point stiffness F/X, which is what ref. [3]'s
+    quasi-linear parameters were fitted to under its F_T ~= F assumption; ``transmitted_*`` are
+    F_T/X at the blocked base. A linear mount's K* does not depend on the amplitude: the rows are
+    repeated per amplitude so that the table has the same shape as a non-linear mount's."""
+    mount = mount_from_spec(load_mount(mount_file))
+    stiffness = blocked_dynamic_stiffness(mount, freq_hz)
+    magnitude, loss = magnitude_and_loss_angle(stiffness.driving_point)
+    frames = [
+        pd.DataFrame(
+            {
+                "freq_hz": freq_hz,
+                "amplitude_pp_mm": amplitude,
+                "re_N_per_m": stiffness.driving_point.real,
+                "im_N_per_m": stiffness.driving_point.imag,
+                "magnitude_N_per_m": magnitude,
+                "loss_angle_deg": loss,
+                "transmitted_re_N_per_m": stiffness.transmitted.real,
+                "transmitted_im_N_per_m": stiffness.transmitted.imag,
+            }
+        )
+        for amplitude in amplitudes_pp_mm
+    ]
+    return pd.concat(frames, ignore_index=True)
