@@ -30,6 +30,8 @@ from hydromount.units import UnitError, to_si
 
 GROUND = "ground"
 """The name of the rigid base node; no mass may take it."""
+MOUNT_NODE_NAMES = ("inertia_track",)
+"""Names of the DOFs mount sub-systems add (m_ie); reserved, so no vehicle mass may take them."""
 
 
 class ParameterError(ValueError):
@@ -297,8 +299,10 @@ def _check_vehicle_topology(vehicle: VehicleSpec, path: Path) -> None:
     problems: list[ParameterError] = []
     names = sorted(vehicle.masses)
     known = f"masses are: {', '.join(names)}"
-    if GROUND in vehicle.masses:
-        problems.append(ParameterError(path, f"masses.{GROUND}", f"{GROUND!r} is the rigid base; rename the mass"))
+    for reserved in (GROUND, *MOUNT_NODE_NAMES):
+        if reserved in vehicle.masses:
+            what = "the rigid base" if reserved == GROUND else "the name of a mount's internal DOF"
+            problems.append(ParameterError(path, f"masses.{reserved}", f"{reserved!r} is {what}; rename the mass"))
     if not vehicle.masses:
         problems.append(ParameterError(path, "masses", "must list at least one mass"))
     for name, connection in vehicle.connections.items():
@@ -311,12 +315,46 @@ def _check_vehicle_topology(vehicle: VehicleSpec, path: Path) -> None:
                 )
         if connection.between[0] == connection.between[1]:
             problems.append(ParameterError(path, f"connections.{name}.between", "connects a node to itself"))
-    for role in ("engine", "body"):
-        node = getattr(vehicle.mount_slot, role)
+    for slot, role in (("engine", "engine"), ("body", "body")):
+        node = getattr(vehicle.mount_slot, slot)
         if node not in vehicle.masses:
-            problems.append(ParameterError(path, f"mount_slot.{role}", f"unknown mass {node!r} ({known})"))
-    if vehicle.mount_slot.engine == vehicle.mount_slot.body:
-        problems.append(ParameterError(path, "mount_slot", "engine and body must be different masses"))
+            problems.append(ParameterError(path, f"mount_slot.{slot}", f"unknown mass {node!r} ({known})"))
+        elif vehicle.masses[node].role != role:
+            problems.append(
+                ParameterError(
+                    path,
+                    f"mount_slot.{slot}",
+                    f"mass {node!r} has role {vehicle.masses[node].role!r}, expected {role!r}",
+                )
+            )
+    engines = [name for name, mass in vehicle.masses.items() if mass.role == "engine"]
+    if len(engines) > 1:
+        problems.append(ParameterError(path, "masses", f"more than one mass has role 'engine': {', '.join(engines)}"))
+    if problems:
+        raise ParameterErrors(problems)
+    # Every mass must reach the ground through connections (or the mount): a floating mass would have a
+    # rigid-body mode (0 Hz), which is not a vibration mode of a vehicle on its tyres.
+    neighbours: dict[str, set[str]] = {name: set() for name in [*vehicle.masses, GROUND]}
+    # The mount, whatever it is, joins the slot's engine and body.
+    links = [c.between for c in vehicle.connections.values()] + [(vehicle.mount_slot.engine, vehicle.mount_slot.body)]
+    for a, b in links:
+        neighbours[a].add(b)
+        neighbours[b].add(a)
+    grounded, frontier = {GROUND}, [GROUND]
+    while frontier:
+        for other in neighbours[frontier.pop()] - grounded:
+            grounded.add(other)
+            frontier.append(other)
+    floating = [name for name in vehicle.masses if name not in grounded]
+    if floating:
+        problems.append(
+            ParameterError(
+                path,
+                "connections",
+                f"mass(es) {', '.join(floating)} not connected to {GROUND!r} through any "
+                "chain of connections (the vehicle would float)",
+            )
+        )
     if problems:
         raise ParameterErrors(problems)
 
@@ -334,6 +372,10 @@ def load_mount(path: Path | str) -> MountSpec:
     path = Path(path)
     data = read_yaml_mapping(path)
     mount_type = data.get("type")
+    if mount_type is not None and not isinstance(mount_type, str):
+        raise ParameterErrors(
+            [ParameterError(path, "type", f"must be a string, one of: {', '.join(MOUNT_SPEC_BY_TYPE)}")]
+        )
     if mount_type is None:
         raise ParameterErrors([ParameterError(path, "type", f"missing key; one of: {', '.join(MOUNT_SPEC_BY_TYPE)}")])
     if mount_type not in MOUNT_SPEC_BY_TYPE:

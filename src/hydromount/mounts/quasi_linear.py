@@ -16,9 +16,9 @@ from __future__ import annotations
 
 from hydromount.mounts.base import MountSubsystem
 from hydromount.network import MountContribution, Node, VoigtElement
-from hydromount.params import QuasiLinearMountSpec
+from hydromount.params import MOUNT_NODE_NAMES, QuasiLinearMountSpec
 
-INERTIA_TRACK_NODE = "inertia_track"
+INERTIA_TRACK_NODE = MOUNT_NODE_NAMES[0]
 
 
 class QuasiLinearMount(MountSubsystem):
