@@ -85,15 +85,15 @@ def _check_dofs(vehicle: str, mounts: dict[str, str], option: str, dofs: list[st
 
 
 def cmd_modal(args) -> None:
-    from hydromount.io import write_csv
-    from hydromount.studies.modal_tables import modal_table, mode_shape_table
+    from hydromount.io import write_csvs
+    from hydromount.studies.modal_tables import labelled_modes, modal_table, mode_shape_table
 
     network = _lumped_network(args.vehicle, args.mount)
-    table = modal_table(network)
-    shapes = mode_shape_table(network) if args.shapes else None
-    write_csv(table, args.out)
-    if shapes is not None:
-        write_csv(shapes, args.shapes)
+    labelled = labelled_modes(network)
+    outputs = {args.out: modal_table(network, labelled)}
+    if args.shapes:
+        outputs[args.shapes] = mode_shape_table(network, labelled)
+    write_csvs(outputs)
 
 
 def cmd_check(args) -> None:

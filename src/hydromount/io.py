@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 import tempfile
 from collections.abc import Callable
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 
 import pandas as pd
@@ -28,8 +28,17 @@ def atomic_path(target: Path | str):
 
 def write_csv(frame: pd.DataFrame, target: Path | str) -> None:
     """Write ``frame`` as CSV (no index, full float precision) atomically."""
-    with atomic_path(target) as tmp:
-        frame.to_csv(tmp, index=False, float_format="%.10g")
+    write_csvs({target: frame})
+
+
+def write_csvs(frames: dict[Path | str, pd.DataFrame]) -> None:
+    """Write several CSVs all-or-nothing: every file goes to a temporary beside its target first,
+    and the renames happen only once all of them are written."""
+    with ExitStack() as stack:
+        temporaries = {target: stack.enter_context(atomic_path(target)) for target in frames}
+        for target, frame in frames.items():
+            frame.to_csv(temporaries[target], index=False, float_format="%.10g")
+        # Leaving the stack renames each temporary onto its target (in reverse order).
 
 
 def write_with(writer: Callable[[Path], None], target: Path | str) -> None:

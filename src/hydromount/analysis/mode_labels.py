@@ -9,17 +9,23 @@ Two steps, so that the names stay right when a user changes the parameters:
    * mostly in the body masses                  -> by the sign pattern of the body masses ordered
      front to rear: all one sign "Vehicle bounce", ends opposite "Vehicle pitch", the middle
      opposite both ends "Body bending";
-   * mostly in the engine and the mount's fluid -> "Engine bounce" when the engine moves most;
-     when the mount's fluid mass moves most, "Coupled mode I (in phase)" or "Coupled mode II (out
-     of phase)" from the sign of m_ie relative to m_1 (the paper's Fig. 3).
+   * mostly in the engine and the mount's fluid -> "Engine bounce", unless the fluid mass m_ie
+     carries a quarter or more of that energy: then "Coupled mode I (in phase)" or "Coupled mode II
+     (out of phase)" from the sign of m_ie relative to m_1 (the paper's Fig. 3).
+
+   "Mostly" means the group (engine unit, body, one wheel) with the largest share.
 
 2. Turn the damping on, C(alpha) = alpha C for alpha from 0 to 1, and follow every eigenvalue
-   continuously; each damped mode inherits the name of the conservative mode it grew from.
+   continuously; each damped mode inherits the name of the conservative mode it grew from. If the
+   path cannot be followed (nearly coincident eigenvalues), each damped shape is classified directly
+   and its name says "(shape-based)".
 
 Step 2 matters. With the quasi-linear mount the vehicle pitch and the out-of-phase coupled mode lie
 1 Hz apart and are strongly mixed by b_ie: no single energy or phase rule on the damped shapes
 separates them (the damped 15.6 Hz mode even carries less body energy than the 16.6 Hz one), but
-the continuation does, and it gives the paper's labels (paper_notes.md, A6).
+the continuation from the undamped modes does, and it gives the paper's labels. That is a choice
+of starting point: continuing from b_ie -> infinity instead gives the opposite names for that pair
+(paper_notes.md, A6).
 """
 
 from __future__ import annotations
@@ -31,8 +37,14 @@ from scipy.optimize import linear_sum_assignment
 from hydromount.analysis.modal import ModalResult, state_matrix
 from hydromount.network import Network
 
+# An eigenvalue with |Im| below this fraction of its modulus is treated as real.
+_REAL_AXIS_TOL = 1e-9
+
 # Body masses with a smaller share of the largest body amplitude are ignored in sign patterns.
 _SIGN_THRESHOLD = 0.1
+# Share of the engine unit's (engine + mount fluid) kinetic energy the fluid must carry for a
+# "coupled" mode; mount D's undamped coupled modes have 0.35 and 0.63.
+_COUPLED_ENERGY_SHARE = 0.25
 
 
 def _sign_pattern_label(values: np.ndarray) -> str:
@@ -61,10 +73,14 @@ def classify_conservative_mode(network: Network, shape: np.ndarray) -> str:
         body = sorted((node.position_m, i) for i, node in enumerate(network.nodes) if node.role == "body")
         return _sign_pattern_label(np.array([shape[i] for _, i in body]))
     if dominant == "engine":
-        largest = int(np.argmax(np.abs(shape) * np.isin(roles, ["engine", "mount_fluid"])))
-        if roles[largest] != "mount_fluid":
+        # Decide by energy, not amplitude: undamped, m_ie hangs on k_1 alone and always out-moves
+        # the engine, even when it is so light that it carries no energy. The mount's fluid masses
+        # must carry at least a quarter of the engine unit's kinetic energy for a coupled mode.
+        fluid = [i for i, r in enumerate(roles) if r == "mount_fluid"]
+        if not fluid or kinetic[fluid].sum() < _COUPLED_ENERGY_SHARE * groups["engine"]:
             return "Engine bounce"
-        engine = [i for i, r in enumerate(roles) if r == "engine"][0]
+        engine = roles.index("engine")
+        largest = max(fluid, key=lambda i: abs(shape[i]))
         in_phase = shape[engine] * shape[largest] > 0
         return "Coupled mode I (in phase)" if in_phase else "Coupled mode II (out of phase)"
     wheels = sorted((node.position_m, node.name) for node in network.nodes if node.role == "wheel")
@@ -82,32 +98,50 @@ def _eigenvalues(network: Network, damping_scale: float) -> np.ndarray:
     return scipy.linalg.eigvals(a)
 
 
-def _continue_eigenvalues(network: Network, start: np.ndarray, max_steps: int = 20000) -> np.ndarray:
-    """Follow the eigenvalues ``start`` (those of alpha = 0) to alpha = 1; returns them in the
-    same order. Steps shrink until no eigenvalue moves more than a quarter of the smallest gap
-    between eigenvalues, so that the nearest-neighbour assignment cannot swap two branches."""
-    current = start.copy()
-    alpha, step = 0.0, 0.02
+def _continue_eigenvalues(network: Network, start: np.ndarray, max_steps: int = 20000) -> np.ndarray | None:
+    """Follow the upper-half-plane eigenvalues ``start`` (those of alpha = 0) to alpha = 1.
+
+    Returns them in the same order, NaN for a branch that reached the real axis on the way (it
+    became an overdamped motion, which gets no name), or None if the path cannot be followed. A
+    step is accepted when every branch moved less than a quarter of the distance from where it
+    landed to the nearest other eigenvalue, so that no two branches can be swapped."""
+    current = start.astype(complex).copy()
+    # Start tiny and grow geometrically: a very large damper (b_ie -> infinity) changes the
+    # eigenvalues completely already at alpha ~ 1e-9.
+    alpha, step = 0.0, 1e-12
     for _ in range(max_steps):
         if alpha >= 1.0:
             return current
+        active = np.flatnonzero(~np.isnan(current))
         trial_alpha = min(1.0, alpha + step)
         trial = _eigenvalues(network, trial_alpha)
-        distance = np.abs(current[:, None] - trial[None, :])
+        candidates = trial[trial.imag >= -_REAL_AXIS_TOL * np.abs(trial)]
+        distance = np.abs(current[active][:, None] - candidates[None, :])
         rows, cols = linear_sum_assignment(distance)
-        moved = distance[rows, cols].max()
-        gaps = np.abs(current[:, None] - current[None, :]) + np.diag(np.full(len(current), np.inf))
-        gap = gaps.min()
-        # Repeated eigenvalues (gap ~ 0, e.g. symmetric user models) cannot be told apart by
-        # continuity; accept the step there rather than shrink forever.
-        if moved <= 0.25 * gap or step < 1e-6 or gap < 1e-9 * max(1.0, np.abs(current).max()):
-            ordered = np.empty_like(trial)
-            ordered[rows] = trial[cols]
-            current, alpha = ordered, trial_alpha
-            step = min(step * 1.5, 0.05)
+        moved = distance[rows, cols]
+        spacing = np.abs(candidates[:, None] - candidates[None, :]) + np.diag(np.full(len(candidates), np.inf))
+        clearance = spacing[cols].min(axis=1)
+        landed = candidates[cols]
+        real = np.abs(landed.imag) <= _REAL_AXIS_TOL * np.abs(landed)
+        # Near the point where a pair meets on the real axis and splits, a branch moves fast and its
+        # nearest neighbour is its own sibling: which of the two it lands on does not matter, since
+        # either way it has become an overdamped motion.
+        reaches_axis = real & (np.abs(current[active[rows]].imag) <= 2 * moved)
+        if np.all((moved <= 0.25 * clearance) | reaches_axis):
+            current[active[rows]] = np.where(real, np.nan, landed)
+            alpha = trial_alpha
+            step = min(step * 2.0, 0.05)
         else:
             step /= 2
-    raise RuntimeError(f"mode continuation did not reach alpha = 1 in {max_steps} steps")
+            if step < 1e-18:
+                return None
+    return None
+
+
+def _shape_based_labels(network: Network, modal: ModalResult) -> list[str]:
+    """Fallback when the continuation fails: classify each damped shape directly (its real part,
+    with the largest component made real) and say so in the name."""
+    return [f"{classify_conservative_mode(network, mode.shape.real)} (shape-based)" for mode in modal.modes]
 
 
 def label_modes(network: Network, modal: ModalResult) -> list[str]:
@@ -115,14 +149,14 @@ def label_modes(network: Network, modal: ModalResult) -> list[str]:
     omega_sq, shapes = scipy.linalg.eigh(network.stiffness_matrix, network.mass_matrix)
     omega = np.sqrt(np.clip(omega_sq, 0.0, None))
     names = [classify_conservative_mode(network, shapes[:, k]) for k in range(len(omega))]
-    # Conservative eigenvalues are +/- i omega; track both halves of each pair.
-    start = np.concatenate([1j * omega, -1j * omega])
-    start_names = names + names
-    final = _continue_eigenvalues(network, start)
+    # Conservative eigenvalues are +/- i omega; the upper half plane carries one of each pair.
+    final = _continue_eigenvalues(network, 1j * omega)
+    if final is None:
+        return _disambiguate(_shape_based_labels(network, modal))
     labels = []
     for mode in modal.modes:
-        k = int(np.argmin(np.abs(final - mode.eigenvalue)))
-        labels.append(start_names[k])
+        k = int(np.nanargmin(np.abs(final - mode.eigenvalue)))
+        labels.append(names[k])
     return _disambiguate(labels)
 
 

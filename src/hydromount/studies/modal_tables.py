@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hydromount.analysis.modal import complex_modes, kinetic_energy_fractions
+from hydromount.analysis.modal import ModalResult, complex_modes, kinetic_energy_fractions
 from hydromount.analysis.mode_labels import label_modes
 from hydromount.network import Network
 
@@ -14,11 +14,18 @@ from hydromount.network import Network
 LEVEL_BY_ROLE = {"engine": 3.0, "mount_fluid": 2.2, "body": 1.4, "wheel": 0.0}
 
 
-def modal_table(network: Network) -> pd.DataFrame:
-    """Columns: index, mode, fn_hz, zeta_pct, damped_fn_hz, eigenvalue_re, eigenvalue_im
-    [1/s], dominant_dof (largest kinetic-energy share) and ke_share_dominant [-]."""
+def labelled_modes(network: Network) -> tuple[ModalResult, list[str]]:
+    """The damped modes and their names (the expensive part; compute once, pass to the tables)."""
     modal = complex_modes(network)
-    labels = label_modes(network, modal)
+    return modal, label_modes(network, modal)
+
+
+def modal_table(network: Network, labelled: tuple[ModalResult, list[str]] | None = None) -> pd.DataFrame:
+    """Columns: index, mode, fn_hz, zeta_pct, damped_fn_hz, eigenvalue_re, eigenvalue_im
+    [1/s], dominant_dof (largest kinetic-energy share), ke_share_dominant [-] and
+    time_constant_s. Overdamped motions (real eigenvalues p, none in the paper's models) follow
+    the modes as rows "Overdamped (real pole)" with only time_constant_s = -1/p [s] set."""
+    modal, labels = labelled or labelled_modes(network)
     rows = []
     for index, (mode, label) in enumerate(zip(modal.modes, labels, strict=True), start=1):
         shares = kinetic_energy_fractions(network, mode)
@@ -34,6 +41,7 @@ def modal_table(network: Network) -> pd.DataFrame:
                 "eigenvalue_im": mode.eigenvalue.imag,
                 "dominant_dof": network.dof_names[dominant],
                 "ke_share_dominant": shares[dominant],
+                "time_constant_s": -1.0 / mode.eigenvalue.real if mode.eigenvalue.real < 0 else np.inf,
             }
         )
     for pole in modal.real_poles:
@@ -41,26 +49,26 @@ def modal_table(network: Network) -> pd.DataFrame:
             {
                 "index": len(rows) + 1,
                 "mode": "Overdamped (real pole)",
-                "fn_hz": abs(pole) / (2 * np.pi),
-                "zeta_pct": 100.0,
-                "damped_fn_hz": 0.0,
+                "fn_hz": np.nan,
+                "zeta_pct": np.nan,
+                "damped_fn_hz": np.nan,
                 "eigenvalue_re": pole,
                 "eigenvalue_im": 0.0,
                 "dominant_dof": "",
                 "ke_share_dominant": np.nan,
+                "time_constant_s": -1.0 / pole if pole < 0 else np.inf,
             }
         )
     return pd.DataFrame(rows)
 
 
-def mode_shape_table(network: Network) -> pd.DataFrame:
+def mode_shape_table(network: Network, labelled: tuple[ModalResult, list[str]] | None = None) -> pd.DataFrame:
     """Tidy complex mode shapes: one row per (mode, DOF), with what a sketch needs.
 
     Shapes are scaled so that the largest component of each mode is 1 + 0j; ``re``/``im`` are
     that complex amplitude, ``phase_deg`` its phase relative to the largest component.
     """
-    modal = complex_modes(network)
-    labels = label_modes(network, modal)
+    modal, labels = labelled or labelled_modes(network)
     rows = []
     for index, (mode, label) in enumerate(zip(modal.modes, labels, strict=True), start=1):
         shares = kinetic_energy_fractions(network, mode)
