@@ -106,10 +106,18 @@ def cmd_check(args) -> None:
 def cmd_table1(args) -> None:
     from hydromount.io import write_csv
     from hydromount.paper import paper_study
+    from hydromount.params import load_mount
     from hydromount.studies.table1 import table1_models
 
-    table = table1_models(paper_study("table1_models", args.paper)["rows"], args.vehicle, dict(args.mount))
-    write_csv(table, args.out)
+    rows = paper_study("table1_models", args.paper)["rows"]
+    kinds = [row["mount_kind"] for row in rows]
+    for kind, mount_file in args.mount:
+        if kind not in kinds:
+            raise UsageError(f"--mount {kind}=...: unknown model kind; kinds are: {', '.join(kinds)}")
+        actual = load_mount(mount_file).type
+        if actual != kind:
+            raise UsageError(f"{mount_file}: type: is {actual!r}, but it was given as the {kind!r} model")
+    write_csv(table1_models(rows, args.vehicle, dict(args.mount)), args.out)
 
 
 def cmd_rubber_damping(args) -> None:
@@ -133,6 +141,13 @@ def cmd_modeshape_figure(args) -> None:
 
     network = load_network(args.vehicle, args.mount)
     shapes = _read_csv(args.shapes)
+    required = {"mode", "dof", "re", "magnitude", "phase_deg", "position_m", "level", "role", "label"}
+    if not required <= set(shapes.columns):
+        raise UsageError(f"{args.shapes}: columns: missing {', '.join(sorted(required - set(shapes.columns)))}; "
+                         "expected a table from 'hydromount modal --shapes'")
+    if set(shapes["dof"]) != set(network.dof_names):
+        raise UsageError(f"{args.shapes}: dof: its DOFs ({', '.join(sorted(set(shapes['dof'])))}) are not those of "
+                         f"{args.vehicle} with {args.mount} ({', '.join(network.dof_names)})")
     try:
         fig = mode_shape_figure(shapes, element_table(network), args.mode, args.title)
     except KeyError as exc:
@@ -208,9 +223,17 @@ def cmd_replicate(args) -> None:
     from hydromount.io import write_csv
     from hydromount.paper import paper_results
     from hydromount.params import read_yaml_mapping
-    from hydromount.replication import build_replication
+    from hydromount.replication import REQUIRED_COLUMNS, build_replication
 
-    results = {name: _read_csv(path) for name, path in args.result}
+    results = {}
+    for name, path in args.result:
+        if name not in REQUIRED_COLUMNS:
+            raise UsageError(f"--result {name}=...: unknown study; studies are: {', '.join(REQUIRED_COLUMNS)}")
+        table = _read_csv(path)
+        missing = [c for c in REQUIRED_COLUMNS[name] if c not in table.columns]
+        if missing:
+            raise UsageError(f"{path}: columns: missing {', '.join(missing)}; is this the {name} table?")
+        results[name] = table
     notes = read_yaml_mapping(args.notes) if args.notes else {}
     write_csv(build_replication(paper_results(args.paper), results, notes), args.out)
 

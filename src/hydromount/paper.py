@@ -6,7 +6,7 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-from hydromount.params import read_yaml_mapping
+from hydromount.params import ParameterError, ParameterErrors, read_yaml_mapping
 
 PAPER_RESULTS_FILE = Path(__file__).resolve().parents[2] / "data" / "paper_results.yaml"
 REPLICATION_NOTES_FILE = PAPER_RESULTS_FILE.with_name("replication_notes.yaml")
@@ -23,8 +23,8 @@ def paper_results(path: Path | str = PAPER_RESULTS_FILE) -> dict:
 
 
 def paper_study(study: str, path: Path | str = PAPER_RESULTS_FILE) -> dict:
-    """The printed results of one study; KeyError names the studies that exist."""
+    """The printed results of one study; a clear ParameterErrors if the file has no such study."""
     results = paper_results(path)
     if study not in results:
-        raise KeyError(f"{path}: no study {study!r}; studies are: {', '.join(results)}")
+        raise ParameterErrors([ParameterError(path, study, f"no such study; studies are: {', '.join(results)}")])
     return results[study]

@@ -121,38 +121,24 @@ def claim_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
     return rows
 
 
-# study name -> (result tables it needs, builder)
-ROW_BUILDERS: dict[str, tuple[tuple[str, ...], Callable[..., list[dict]]]] = {
-    "table1_models": (
-        ("table1_models",),
-        lambda p, r: table1_rows("table1_models", p["table1_models"], r["table1_models"]),
-    ),
-    "table3_modes_rubber": (
-        ("table3_modes_rubber",),
-        lambda p, r: modal_rows("table3_modes_rubber", p["table3_modes_rubber"], r["table3_modes_rubber"]),
-    ),
-    "table4_modes_quasilinear": (
-        ("table4_modes_quasilinear",),
-        lambda p, r: modal_rows(
-            "table4_modes_quasilinear", p["table4_modes_quasilinear"], r["table4_modes_quasilinear"]
-        ),
-    ),
-    "fig4_accelerance": (
-        ("fig4_accelerance",),
-        lambda p, r: claim_rows("fig4_accelerance", p["fig4_accelerance"], r["fig4_accelerance"]),
-    ),
-    "fig9_displacement_spectra": (
-        ("fig9_displacement_spectra",),
-        lambda p, r: claim_rows(
-            "fig9_displacement_spectra", p["fig9_displacement_spectra"], r["fig9_displacement_spectra"]
-        ),
-    ),
-    "text_modal_claims": (
-        ("table3_modes_rubber", "table4_modes_quasilinear"),
-        lambda p, r: ratio_rows(
-            "text_modal_claims", p["text_modal_claims"], r["table3_modes_rubber"], r["table4_modes_quasilinear"]
-        ),
-    ),
+# Columns each result table must have for its rows to be built (checked by the command).
+REQUIRED_COLUMNS = {
+    "table1_models": ("model_type", "status", "dof"),
+    "table3_modes_rubber": ("index", "mode", "fn_hz", "zeta_pct"),
+    "table4_modes_quasilinear": ("index", "mode", "fn_hz", "zeta_pct"),
+    "fig4_accelerance": ("response", "excitation", "mount", "freq_hz", "mag_db"),
+    "fig9_displacement_spectra": ("dof", "mount", "freq_hz", "mag_db"),
+}
+
+# Paper study -> (builder, the result tables it reads). Each builder is called as
+# builder(study, paper[study], *tables).
+ROW_BUILDERS: dict[str, tuple[Callable[..., list[dict]], tuple[str, ...]]] = {
+    "table1_models": (table1_rows, ("table1_models",)),
+    "table3_modes_rubber": (modal_rows, ("table3_modes_rubber",)),
+    "table4_modes_quasilinear": (modal_rows, ("table4_modes_quasilinear",)),
+    "fig4_accelerance": (claim_rows, ("fig4_accelerance",)),
+    "fig9_displacement_spectra": (claim_rows, ("fig9_displacement_spectra",)),
+    "text_modal_claims": (ratio_rows, ("table3_modes_rubber", "table4_modes_quasilinear")),
 }
 
 
@@ -164,9 +150,9 @@ def build_replication(
     ``notes`` (``data/replication_notes.yaml``) maps a row's quantity to our explanation of a
     difference; it is appended to that row's note."""
     rows: list[dict] = []
-    for needs, builder in ROW_BUILDERS.values():
+    for study, (builder, needs) in ROW_BUILDERS.items():
         if all(name in results for name in needs):
-            rows.extend(builder(paper, results))
+            rows.extend(builder(study, paper[study], *(results[name] for name in needs)))
     for row in rows:
         explanation = (notes or {}).get(row["quantity"])
         if explanation:
