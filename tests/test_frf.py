@@ -119,6 +119,28 @@ def test_direct_inversion_equals_the_lumped_model_when_m_ie_has_no_inertia():
             assert error < bound
 
 
+def test_direct_inversion_is_exact_for_m_ie_inertia_relative_to_the_body():
+    """With m_ie's inertia acting on its motion relative to the housing (the fluid model's reading),
+    the mount is a pure two-terminal element (F_T = F), so inserting its blocked stiffness by direct
+    inversion reproduces the 7-DOF vehicle exactly: the whole difference between the quasi-linear
+    model of Table 4 and direct inversion is where m_ie's inertia acts (paper_notes.md, A8)."""
+    from hydromount.network import assemble
+    from hydromount.params import load_vehicle
+
+    spec = load_mount(QUASI_LINEAR_FILE).model_copy(update={"m_ie_inertia": "relative_to_body"})
+    mount = mount_from_spec(spec)
+    lumped = assemble(load_vehicle(VEHICLE_FILE), mount)
+    direct = _direct_inversion(lumped, mount)
+    vehicle_dofs = list(direct.dof_names)
+    assert (
+        _peak_relative_error(receptance(lumped, FREQ_HZ, vehicle_dofs, vehicle_dofs), receptance(direct, FREQ_HZ))
+        < 1e-9
+    )
+    # and on the rig the transmitted force equals the driving-point force
+    stiffness = blocked_dynamic_stiffness(mount, FREQ_HZ)
+    np.testing.assert_allclose(stiffness.transmitted, stiffness.driving_point, rtol=1e-12)
+
+
 def test_table_mount_interpolates_the_stiffness_it_was_built_from(tmp_path):
     from hydromount.cli import main
 

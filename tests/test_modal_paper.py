@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import RUBBER_FILE, VEHICLE_FILE
+from conftest import QUASI_LINEAR_FILE, RUBBER_FILE, VEHICLE_FILE
 
 from hydromount.analysis.modal import complex_modes
 from hydromount.analysis.mode_labels import label_modes
 from hydromount.model import load_network
-from hydromount.mounts import RubberMount
+from hydromount.mounts import RubberMount, mount_from_spec
 from hydromount.network import assemble
 from hydromount.params import load_mount, load_vehicle
 from hydromount.replication import build_replication
@@ -120,7 +120,8 @@ def test_coupled_modes_are_highly_damped_and_other_modes_almost_unaffected(table
 
 
 def test_table4_rejects_the_other_readings_of_fig1c(paper):
-    """Table 4 decides the topology: the mirror-image reading of Fig. 1(c) does not reproduce it."""
+    """Table 4 decides the reading of Fig. 1(c): neither the mirror-image topology nor m_ie's
+    inertia acting relative to the body (what Eqs. (13)-(16) of the fluid model imply) reproduces it."""
     from hydromount.network import Network, VoigtElement
 
     network = load_network(VEHICLE_FILE, RUBBER_FILE.parent / "mount_quasilinear_D.yaml")
@@ -136,3 +137,6 @@ def test_table4_rejects_the_other_readings_of_fig1c(paper):
     freqs = sorted(m.freq_hz for m in complex_modes(alternative).modes)
     printed = sorted(m["fn_hz"] for m in paper["table4_modes_quasilinear"]["modes"])
     assert max(abs(a - b) for a, b in zip(freqs, printed, strict=True)) > 0.05
+    relative = mount_from_spec(load_mount(QUASI_LINEAR_FILE).model_copy(update={"m_ie_inertia": "relative_to_body"}))
+    freqs = sorted(m.freq_hz for m in complex_modes(assemble(load_vehicle(VEHICLE_FILE), relative)).modes)
+    assert max(abs(a - b) for a, b in zip(freqs, printed, strict=True)) > 1.0

@@ -19,8 +19,10 @@ def _modes(tmp_path, mount_file=RUBBER_FILE, mount_changes=None, vehicle_changes
     (tmp_path / "v.yaml").write_text(yaml.safe_dump(vehicle))
     (tmp_path / "m.yaml").write_text(yaml.safe_dump(mount))
     out = tmp_path / "modes.csv"
-    assert main(["modal", "--vehicle", str(tmp_path / "v.yaml"), "--mount", str(tmp_path / "m.yaml"),
-                 "--out", str(out)]) == 0
+    assert (
+        main(["modal", "--vehicle", str(tmp_path / "v.yaml"), "--mount", str(tmp_path / "m.yaml"), "--out", str(out)])
+        == 0
+    )
     return pd.read_csv(out)
 
 

@@ -143,11 +143,15 @@ def cmd_modeshape_figure(args) -> None:
     shapes = _read_csv(args.shapes)
     required = {"mode", "dof", "re", "magnitude", "phase_deg", "position_m", "level", "role", "label"}
     if not required <= set(shapes.columns):
-        raise UsageError(f"{args.shapes}: columns: missing {', '.join(sorted(required - set(shapes.columns)))}; "
-                         "expected a table from 'hydromount modal --shapes'")
+        raise UsageError(
+            f"{args.shapes}: columns: missing {', '.join(sorted(required - set(shapes.columns)))}; "
+            "expected a table from 'hydromount modal --shapes'"
+        )
     if set(shapes["dof"]) != set(network.dof_names):
-        raise UsageError(f"{args.shapes}: dof: its DOFs ({', '.join(sorted(set(shapes['dof'])))}) are not those of "
-                         f"{args.vehicle} with {args.mount} ({', '.join(network.dof_names)})")
+        raise UsageError(
+            f"{args.shapes}: dof: its DOFs ({', '.join(sorted(set(shapes['dof'])))}) are not those of "
+            f"{args.vehicle} with {args.mount} ({', '.join(network.dof_names)})"
+        )
     try:
         fig = mode_shape_figure(shapes, element_table(network), args.mode, args.title)
     except KeyError as exc:

@@ -34,10 +34,12 @@ class Node:
 
 @dataclass(frozen=True)
 class VoigtElement:
-    """Spring k [N/m] and dashpot c [N-s/m] in parallel between nodes ``a`` and ``b``.
+    """Spring k [N/m] and dashpot c [N-s/m] in parallel between nodes ``a`` and ``b``, and
+    optionally an inerter of inertance [kg] (force = inertance * relative acceleration).
 
-    ``b`` may be :data:`~hydromount.params.GROUND`. Either coefficient may be zero (b_ie of the
-    quasi-linear mount is a pure dashpot, k_1 a pure spring).
+    ``b`` may be :data:`~hydromount.params.GROUND`. Any coefficient may be zero (b_ie of the
+    quasi-linear mount is a pure dashpot, k_1 a pure spring). The inerter models a fluid mass whose
+    inertia acts on its motion relative to the mount housing (paper_notes.md, A4).
     """
 
     name: str
@@ -47,6 +49,7 @@ class VoigtElement:
     stiffness_N_per_m: float
     damping_Ns_per_m: float
     owner: str = "vehicle"
+    inertance_kg: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -113,6 +116,7 @@ class Network:
             ends = self.element_ends(element)
             stamp_two_terminal(stiffness, ends, element.stiffness_N_per_m)
             stamp_two_terminal(damping, ends, element.damping_Ns_per_m)
+            stamp_two_terminal(mass, ends, element.inertance_kg)
         object.__setattr__(self, "mass_matrix", mass)
         object.__setattr__(self, "damping_matrix", damping)
         object.__setattr__(self, "stiffness_matrix", stiffness)

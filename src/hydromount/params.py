@@ -158,6 +158,9 @@ class QuasiLinearMountSpec(_Frozen):
     k_1: Stiffness_N_per_m
     b_ie: Damping_Ns_per_m
     m_ie: Mass_kg
+    # How m_ie's inertia acts (paper_notes.md, A4): on its absolute acceleration, as Table 4 needs,
+    # or on its motion relative to the body (the mount housing), as the fluid model's Eqs. (13)-(16) imply.
+    m_ie_inertia: Literal["absolute", "relative_to_body"] = "absolute"
 
 
 @dataclass(frozen=True)

@@ -102,7 +102,26 @@ def undamped_freqs_hz(network: Network) -> np.ndarray:
     return np.sqrt(np.clip(omega_sq, 0.0, None)) / (2 * np.pi)
 
 
+def kinetic_energy_by_node(network: Network, shape: np.ndarray) -> np.ndarray:
+    """Peak kinetic energy of a mode shape per DOF, m_i |phi_i|^2 [kg, per unit shape^2].
+
+    An inerter's energy, m |phi_a - phi_b|^2, is booked to its end that the mount owns (the fluid
+    mass it models), or split evenly between two vehicle ends; so the shares sum to phi^H M phi."""
+    energy = np.array([node.mass_kg for node in network.nodes]) * np.abs(shape) ** 2
+    for element in network.elements:
+        if element.inertance_kg == 0.0:
+            continue
+        ends = network.element_ends(element)
+        relative = shape[ends[0]] - (shape[ends[1]] if len(ends) == 2 else 0.0)
+        share = element.inertance_kg * abs(relative) ** 2
+        owned = [i for i in ends if network.nodes[i].owner != "vehicle"]
+        for i in owned or ends:
+            energy[i] += share / len(owned or ends)
+    return energy
+
+
 def kinetic_energy_fractions(network: Network, mode: Mode) -> np.ndarray:
-    """Share of the mode's peak kinetic energy carried by each DOF, m_i |phi_i|^2 / sum [-]."""
-    energy = np.diag(network.mass_matrix) * np.abs(mode.shape) ** 2
+    """Share of the mode's peak kinetic energy carried by each DOF [-] (see
+    :func:`kinetic_energy_by_node`)."""
+    energy = kinetic_energy_by_node(network, mode.shape)
     return energy / energy.sum()

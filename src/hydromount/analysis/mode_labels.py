@@ -34,7 +34,7 @@ import numpy as np
 import scipy.linalg
 from scipy.optimize import linear_sum_assignment
 
-from hydromount.analysis.modal import ModalResult, state_matrix
+from hydromount.analysis.modal import ModalResult, kinetic_energy_by_node, state_matrix
 from hydromount.network import Network
 
 # An eigenvalue with |Im| below this fraction of its modulus is treated as real.
@@ -61,8 +61,7 @@ def _sign_pattern_label(values: np.ndarray) -> str:
 
 def classify_conservative_mode(network: Network, shape: np.ndarray) -> str:
     """Name of one real mode shape of the undamped network (step 1 of the module docstring)."""
-    masses = np.diag(network.mass_matrix)
-    kinetic = masses * shape**2
+    kinetic = kinetic_energy_by_node(network, shape)
     roles = [node.role for node in network.nodes]
     groups: dict[str, float] = {}
     for i, node in enumerate(network.nodes):

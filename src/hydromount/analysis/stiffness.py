@@ -20,7 +20,7 @@ The non-linear mounts (a later issue) will be measured on the same rig by time i
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -48,18 +48,7 @@ def blocked_dynamic_stiffness(mount: MountSubsystem, freq_hz) -> BlockedStiffnes
         raise ValueError(f"mount {mount.name!r} is already a dynamic-stiffness table")
     # The rig as a network: the base is the ground, the piston a node whose motion is prescribed.
     rewire = {_BASE.name: GROUND}
-    elements = tuple(
-        type(e)(
-            e.name,
-            e.symbol,
-            rewire.get(e.a, e.a),
-            rewire.get(e.b, e.b),
-            e.stiffness_N_per_m,
-            e.damping_Ns_per_m,
-            e.owner,
-        )
-        for e in contribution.elements
-    )
+    elements = tuple(replace(e, a=rewire.get(e.a, e.a), b=rewire.get(e.b, e.b)) for e in contribution.elements)
     rig = Network("test rig", (_PISTON, *contribution.nodes), elements)
     omega = 2 * np.pi * freq_hz
     z = (
@@ -80,7 +69,9 @@ def blocked_dynamic_stiffness(mount: MountSubsystem, freq_hz) -> BlockedStiffnes
     for element in rig.elements:
         if GROUND in (element.a, element.b):
             other = element.a if element.b == GROUND else element.b
-            coefficient = element.stiffness_N_per_m + 1j * omega * element.damping_Ns_per_m
+            coefficient = (
+                element.stiffness_N_per_m + 1j * omega * element.damping_Ns_per_m - omega**2 * element.inertance_kg
+            )
             transmitted += coefficient * x[:, rig.index(other)]
     # Driving point: the piston row of Z X without the piston's own (fictitious) mass.
     driving = np.einsum("fj,fj->f", z[:, piston, :], x) + omega**2 * _PISTON.mass_kg

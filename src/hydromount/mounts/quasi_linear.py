@@ -10,6 +10,12 @@ so the top-chamber stiffness k_1 joins the piston (the engine) to m_ie, and the 
 resistance b_ie joins m_ie to the mount base (the front body); the rubber path k_r || b_r joins
 engine and body directly. In the vehicle the base moves, so m_ie is an ordinary node whose inertia
 acts on its absolute acceleration. Table 4 is the test of this reading (tests/test_modal_paper.py).
+
+The paper's own fluid-model vehicle equations (13)-(16) put equal and opposite A_r p_1 on engine
+and body, i.e. the fluid's inertia acts relative to the housing (the body). ``m_ie_inertia:
+relative_to_body`` builds that variant: m_ie becomes an inerter in parallel with b_ie, the mount is
+then a pure two-terminal element with F_T = F, and direct inversion with its blocked stiffness is
+exact. It does not reproduce Table 4 (paper_notes.md, A4).
 """
 
 from __future__ import annotations
@@ -31,10 +37,28 @@ class QuasiLinearMount(MountSubsystem):
 
     def contribution(self, engine: Node, body: Node) -> MountContribution:
         s = self.spec
-        fluid = Node(INERTIA_TRACK_NODE, "Inertia track m_ie", "mount_fluid", s.m_ie, engine.position_m, owner="mount")
+        relative = s.m_ie_inertia == "relative_to_body"
+        fluid = Node(
+            INERTIA_TRACK_NODE,
+            "Inertia track m_ie",
+            "mount_fluid",
+            0.0 if relative else s.m_ie,
+            engine.position_m,
+            owner="mount",
+        )
         elements = (
             VoigtElement("mount_rubber", "k_r", engine.name, body.name, s.k_r, s.b_r, "mount"),
             VoigtElement("mount_top_chamber", "k_1", engine.name, fluid.name, s.k_1, 0.0, "mount"),
-            VoigtElement("mount_inertia_track", "b_ie", fluid.name, body.name, 0.0, s.b_ie, "mount"),
+            # With relative inertia the inertia-track element is a dashpot and an inerter in parallel.
+            VoigtElement(
+                "mount_inertia_track",
+                "b_ie",
+                fluid.name,
+                body.name,
+                0.0,
+                s.b_ie,
+                "mount",
+                inertance_kg=s.m_ie if relative else 0.0,
+            ),
         )
         return MountContribution(nodes=(fluid,), elements=elements)
