@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import QUASI_LINEAR_FILE, REPO, RUBBER_FILE, VEHICLE_FILE
@@ -26,17 +27,10 @@ def test_help_on_every_subcommand(command, capsys):
 
 
 def test_installed_console_script_runs():
+    script = Path(sys.executable).parent / "hydromount"
+    assert script.is_file(), "the project is not installed (make install)"
     result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "hydromount",
-            "check",
-            "--vehicle",
-            str(VEHICLE_FILE),
-            "--mount",
-            str(QUASI_LINEAR_FILE),
-        ],
+        [str(script), "check", "--vehicle", str(VEHICLE_FILE), "--mount", str(QUASI_LINEAR_FILE)],
         capture_output=True,
         text=True,
         cwd=REPO,
@@ -95,3 +89,54 @@ def test_rubber_damping_refuses_a_hydraulic_mount(tmp_path, capsys):
         ["rubber-damping", "--vehicle", str(VEHICLE_FILE), "--mount", str(QUASI_LINEAR_FILE), "--out", str(out)]
     )
     assert code == EXIT_BAD_INPUT and "rubber" in capsys.readouterr().err and not out.exists()
+
+
+def test_table1_refuses_a_mount_file_of_the_wrong_kind(tmp_path, capsys):
+    out = tmp_path / "t1.csv"
+    code = main(["table1", "--vehicle", str(VEHICLE_FILE), "--mount", f"rubber={QUASI_LINEAR_FILE}", "--out", str(out)])
+    assert code == EXIT_BAD_INPUT and "'quasi_linear'" in capsys.readouterr().err and not out.exists()
+    code = main(["table1", "--vehicle", str(VEHICLE_FILE), "--mount", f"rubbr={RUBBER_FILE}", "--out", str(out)])
+    assert code == EXIT_BAD_INPUT and "unknown model kind" in capsys.readouterr().err and not out.exists()
+
+
+def test_replicate_refuses_unknown_studies_and_wrong_tables(tmp_path, capsys):
+    shapes, modes = tmp_path / "shapes.csv", tmp_path / "modes.csv"
+    assert (
+        main(
+            [
+                "modal",
+                "--vehicle",
+                str(VEHICLE_FILE),
+                "--mount",
+                str(RUBBER_FILE),
+                "--out",
+                str(modes),
+                "--shapes",
+                str(shapes),
+            ]
+        )
+        == 0
+    )
+    out = tmp_path / "rep.csv"
+    assert main(["replicate", "--result", f"tabel3={modes}", "--out", str(out)]) == EXIT_BAD_INPUT
+    assert "unknown study" in capsys.readouterr().err
+    assert main(["replicate", "--result", f"fig4_accelerance={modes}", "--out", str(out)]) == EXIT_BAD_INPUT
+    assert "columns" in capsys.readouterr().err
+    assert (
+        main(["replicate", "--paper", str(RUBBER_FILE), "--result", f"table3_modes_rubber={modes}", "--out", str(out)])
+        == EXIT_BAD_INPUT
+    )
+    assert "no such study" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_modal_and_spectra_refuse_a_dynamic_stiffness_table(tmp_path, capsys):
+    table = tmp_path / "k.csv"
+    assert main(["stiffness", "--mount", str(QUASI_LINEAR_FILE), "--out", str(table)]) == 0
+    mount = tmp_path / "di.yaml"
+    mount.write_text("type: dynamic_stiffness_table\nname: D\ntable: k.csv\namplitude_pp: 2 mm\n")
+    out = tmp_path / "m.csv"
+    assert main(["modal", "--vehicle", str(VEHICLE_FILE), "--mount", str(mount), "--out", str(out)]) == EXIT_BAD_INPUT
+    assert "no modes" in capsys.readouterr().err and not out.exists()
+    code = main(["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"d={mount}", "--out", str(out)])
+    assert code == EXIT_BAD_INPUT and not out.exists()

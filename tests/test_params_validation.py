@@ -10,7 +10,7 @@ import math
 import pytest
 import yaml
 from conftest import QUASI_LINEAR_FILE, RUBBER_FILE, VEHICLE_FILE
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from hydromount.cli import EXIT_BAD_INPUT, main
@@ -134,6 +134,24 @@ EXPLICIT_CASES = [
     ("vehicle", "masses.engine.role", "gearbox", "masses.engine.role", "engine"),
     ("rubber", "type", "hydraulic", "type", "unknown mount type"),
     ("rubber", "type", _DELETE, "type", "missing key"),
+    ("rubber", "type", ["rubber"], "type", "must be a string"),
+    ("vehicle", "masses.engine.role", "body", "mount_slot.engine", "expected 'engine'"),
+    ("vehicle", "mount_slot.body", "front_wheel", "mount_slot.body", "expected 'body'"),
+    ("vehicle", "masses.rear_wheel.role", "engine", "masses", "more than one mass has role 'engine'"),
+    (
+        "vehicle",
+        "masses.spare_wheel",
+        {"label": "x", "role": "wheel", "mass": "20 kg", "position": "3 m"},
+        "connections",
+        "spare_wheel not connected to 'ground'",
+    ),
+    (
+        "vehicle",
+        "masses.inertia_track",
+        {"label": "x", "role": "body", "mass": "1 kg", "position": "0 m"},
+        "masses.inertia_track",
+        "a mount's internal DOF",
+    ),
 ]
 
 
@@ -275,20 +293,29 @@ def test_generated_malformed_files_fail_clearly(tmp_path_factory, capsys, case):
     _assert_clear_failure(tmp_path, "vehicle" if target == "vehicle" else "mount", data, key, capsys)
 
 
+BREAKING_LINES = [
+    "{unclosed: [",
+    "\tindented: with a tab",
+    "key: [1, 2",
+    "- a list item among keys",
+    "'unterminated",
+    "bad: : colon",
+    "&anchor *alias: x",
+]
+
+
 @settings(suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(
-    cut=st.integers(min_value=1, max_value=400), junk=st.sampled_from(["{", "[", ": :", "\t", "'", "&a *b", "- x\n"])
-)
-def test_generated_malformed_yaml_fails_clearly(tmp_path_factory, capsys, cut, junk):
-    text = VEHICLE_FILE.read_text()
-    cut = cut % len(text)
-    corrupted = text[:cut] + junk + text[cut:]
+@given(line=st.integers(min_value=0, max_value=60), junk=st.sampled_from(BREAKING_LINES))
+def test_generated_malformed_yaml_fails_clearly(tmp_path_factory, capsys, line, junk):
+    lines = VEHICLE_FILE.read_text().splitlines()
+    line = line % (len(lines) + 1)
+    corrupted = "\n".join([*lines[:line], junk, *lines[line:]]) + "\n"
     try:
         yaml.safe_load(corrupted)
+        well_formed = True
     except yaml.YAMLError:
-        pass
-    else:
-        return  # still well-formed YAML: a content error, covered by the other tests
+        well_formed = False
+    assume(not well_formed)  # a junk line inside a comment block can leave the YAML valid
     tmp_path = tmp_path_factory.mktemp("yaml")
     _assert_clear_failure(tmp_path, "vehicle", corrupted, None, capsys, "malformed YAML")
 

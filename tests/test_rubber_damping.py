@@ -1,5 +1,6 @@
 """The rubber damping b_r that Table 2 omits is inferred from Table 3 (paper_notes.md, A2)."""
 
+import pytest
 from conftest import RUBBER_FILE, VEHICLE_FILE
 
 from hydromount.params import load_mount, load_vehicle
@@ -16,5 +17,8 @@ def test_file_value_of_b_r_lies_in_the_interval_that_reproduces_table3(paper):
     # The engine bounce damping ratio is what pins b_r down; the interval is narrow (~15 N-s/m).
     assert abs(every["b_r_lower"] - table.loc["Engine bounce", "b_r_lower"]) < 0.01
     assert 10 < every["b_r_upper"] - every["b_r_lower"] < 20
+    # The interval quoted in paper_notes.md (A2).
+    assert every["b_r_lower"] == pytest.approx(146.1, abs=0.05)
+    assert every["b_r_upper"] == pytest.approx(160.5, abs=0.05)
     # Modes that hardly load the mount accept any b_r on the grid.
     assert table.loc["Front wheel hop", "b_r_lower"] == 0 and table.loc["Front wheel hop", "b_r_upper"] == 1000

@@ -225,9 +225,9 @@ def cmd_plot_spectra(args) -> None:
 
 def cmd_replicate(args) -> None:
     from hydromount.io import write_csv
-    from hydromount.paper import paper_results
+    from hydromount.paper import paper_results, paper_study
     from hydromount.params import read_yaml_mapping
-    from hydromount.replication import REQUIRED_COLUMNS, build_replication
+    from hydromount.replication import REQUIRED_COLUMNS, ROW_BUILDERS, build_replication
 
     results = {}
     for name, path in args.result:
@@ -238,6 +238,9 @@ def cmd_replicate(args) -> None:
         if missing:
             raise UsageError(f"{path}: columns: missing {', '.join(missing)}; is this the {name} table?")
         results[name] = table
+    for study, (_, needs) in ROW_BUILDERS.items():
+        if all(name in results for name in needs):
+            paper_study(study, args.paper)  # the paper file must hold every study compared
     notes = read_yaml_mapping(args.notes) if args.notes else {}
     write_csv(build_replication(paper_results(args.paper), results, notes), args.out)
 
