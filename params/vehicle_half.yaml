@@ -1,8 +1,9 @@
 # Half-vehicle of He & Singh (2007), Fig. 1(a) and Table 2, in the paper's own units.
 # Mass numbering follows Table 2 and the element subscripts (k23, k24, k45, k56): 1 engine,
 # 2 front body, 3 front wheel, 4 center body, 5 rear body, 6 rear wheel. See paper_notes.md.
-# `position` is the longitudinal station; the paper gives none, it is used only to draw the
-# vehicle and to order body masses front to rear when a mode is labelled (paper_notes.md, A3).
+# `position` is the longitudinal station; the paper gives none. It is used only to draw the
+# vehicle, to order body masses front to rear and to tell front from rear wheel hop when a mode
+# is labelled (paper_notes.md, A3).
 name: He & Singh (2007) half-vehicle
 source: Table 2
 masses:

@@ -98,7 +98,7 @@ class MassSpec(_Frozen):
     role: Literal["engine", "body", "wheel"]
     mass: Mass_kg
     # Longitudinal station of the mass [m]. The paper gives none; it is used only to draw the
-    # half-vehicle and to order body masses front to rear when a mode is labelled.
+    # half-vehicle, to order body masses front to rear and to tell front from rear wheel hop.
     position: Length_m
 
 
