@@ -65,8 +65,9 @@ from hydromount.params import load_mount, load_vehicle
 vehicle = load_vehicle(PARAMS / "vehicle_half.yaml")
 mount_d = load_mount(PARAMS / "mount_quasilinear_D.yaml")
 freq_hz = np.array([6.0, 8.0, 10.0, 16.6])
+variants = {"b_ie as estimated": mount_d, "b_ie halved": mount_d.model_copy(update={"b_ie": mount_d.b_ie / 2})}
 rows = {}
-for label, spec in {"b_ie as estimated": mount_d, "b_ie halved": mount_d.model_copy(update={"b_ie": mount_d.b_ie / 2})}.items():
+for label, spec in variants.items():
     network = assemble(vehicle, mount_from_spec(spec))
     rows[label] = to_db(frf(network, freq_hz, "engine", "engine", "accelerance"))
 pd.DataFrame(rows, index=pd.Index(freq_hz, name="freq_hz")).round(1)"""
