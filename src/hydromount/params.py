@@ -189,13 +189,76 @@ class StiffnessTableMountSpec(_Frozen):
     stiffness_table: StiffnessTable | None = None
 
 
+NonNegativeMass_kg = Annotated[float, _quantity("mass"), AfterValidator(_non_negative)]
+Area_m2 = Annotated[float, _quantity("area"), AfterValidator(_positive)]
+Pressure_Pa = Annotated[float, _quantity("pressure")]
+Compliance_m5_per_N = Annotated[float, _quantity("compliance"), AfterValidator(_positive)]
+Inertance_kg_per_m4 = Annotated[float, _quantity("inertance"), AfterValidator(_positive)]
+Resistance_Pa_s_per_m3 = Annotated[float, _quantity("resistance"), AfterValidator(_non_negative)]
+TurbulentResistance = Annotated[float, _quantity("turbulent_resistance"), AfterValidator(_non_negative)]
+
+
+def _at_least_one(value: float) -> float:
+    if not value >= 1.0:
+        raise ValueError(f"must be at least 1, got {value:g}")
+    return value
+
+
+class FluidMountSpec(_Frozen):
+    """The non-linear fluid model of a hydraulic mount, Eqs. (1)-(6) and Fig. 5, in SI.
+
+    Rubber path k_r, b_r (and its mass m_r); piston area A_r; top chamber compliance C_1, which
+    grows by ``vacuum_compliance_ratio`` below ``vacuum_pressure`` (the multi-staged C_1(p_1));
+    bottom chamber compliance C_2; inertia track inertance I_i and resistance
+    R_i(q) = R_i0 + R_i1 |q|; decoupler inertance I_d, resistance R_d(q) = R_d0 + R_d1 |q|, area A_d
+    and gap l_g. ``decoupler: fixed`` closes the decoupler for good (the variant of Fig. 10).
+    """
+
+    type: Literal["fluid"]
+    name: str
+    source: str = ""
+    decoupler: Literal["free", "fixed"] = "free"
+    k_r: Stiffness_N_per_m
+    b_r: Damping_Ns_per_m
+    m_r: NonNegativeMass_kg
+    piston_area: Area_m2
+    top_compliance: Compliance_m5_per_N
+    vacuum_pressure: Pressure_Pa
+    vacuum_compliance_ratio: Annotated[float, _quantity("dimensionless"), AfterValidator(_at_least_one)]
+    bottom_compliance: Compliance_m5_per_N
+    track_inertance: Inertance_kg_per_m4
+    track_resistance: Resistance_Pa_s_per_m3
+    track_turbulent_resistance: TurbulentResistance
+    decoupler_inertance: Inertance_kg_per_m4
+    decoupler_resistance: Resistance_Pa_s_per_m3
+    decoupler_turbulent_resistance: TurbulentResistance
+    decoupler_area: Area_m2
+    decoupler_gap: PositiveLength_m
+
+
+class ApproximateMountSpec(_Frozen):
+    """The approximate clearance model, Eqs. (7)-(12) and Fig. 6. It has no parameters of its own:
+    ``fluid_model`` names a fluid mount file whose physical parameters give the effective ones
+    through Table 5 (never typed twice); ``b_de_scale`` multiplies b_de (the limit b_de -> infinity
+    is the quasi-linear model)."""
+
+    type: Literal["approximate"]
+    name: str
+    source: str = ""
+    fluid_model: str
+    b_de_scale: Annotated[float, _quantity("dimensionless"), AfterValidator(_positive)] = 1.0
+    fluid: FluidMountSpec | None = None
+
+
 MOUNT_SPEC_BY_TYPE: dict[str, type[_Frozen]] = {
     "rubber": RubberMountSpec,
     "quasi_linear": QuasiLinearMountSpec,
     "dynamic_stiffness_table": StiffnessTableMountSpec,
+    "fluid": FluidMountSpec,
+    "approximate": ApproximateMountSpec,
 }
 
-MountSpec = RubberMountSpec | QuasiLinearMountSpec | StiffnessTableMountSpec
+MountSpec = RubberMountSpec | QuasiLinearMountSpec | StiffnessTableMountSpec | FluidMountSpec | ApproximateMountSpec
 
 STIFFNESS_TABLE_COLUMNS = ("freq_hz", "amplitude_pp_mm", "re_N_per_m", "im_N_per_m")
 
@@ -389,12 +452,25 @@ def load_mount(path: Path | str) -> MountSpec:
                 )
             ]
         )
-    if "stiffness_table" in data:
-        raise ParameterErrors([ParameterError(path, "stiffness_table", "unknown key (it is read from 'table')")])
+    for derived in ("stiffness_table", "fluid"):
+        if derived in data:
+            raise ParameterErrors(
+                [ParameterError(path, derived, "unknown key (it is filled in when the file is read)")]
+            )
     spec = _validate(MOUNT_SPEC_BY_TYPE[mount_type], data, path)
     if isinstance(spec, StiffnessTableMountSpec):
         table_path = (path.parent / spec.table).resolve()
         spec = spec.model_copy(update={"stiffness_table": read_stiffness_table(table_path, spec.amplitude_pp, path)})
+    if isinstance(spec, ApproximateMountSpec):
+        fluid_path = (path.parent / spec.fluid_model).resolve()
+        if not fluid_path.is_file():
+            raise ParameterErrors([ParameterError(path, "fluid_model", f"no such file: {fluid_path}")])
+        fluid = load_mount(fluid_path)
+        if not isinstance(fluid, FluidMountSpec):
+            raise ParameterErrors(
+                [ParameterError(path, "fluid_model", f"{fluid_path} is a {fluid.type!r} mount, expected 'fluid'")]
+            )
+        spec = spec.model_copy(update={"fluid": fluid})
     return spec
 
 

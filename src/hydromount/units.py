@@ -19,6 +19,14 @@ SI_UNIT_OF_DIMENSION = {
     "length": "m",
     "frequency": "Hz",
     "force": "N",
+    "area": "m**2",
+    "pressure": "Pa",
+    # Fluid-model quantities (Eqs. 1-6): compliance C [m^5/N], inertance I [kg/m^4], laminar
+    # resistance R [Pa s/m^3] and the coefficient of a turbulent resistance R1 |q| [Pa s^2/m^6].
+    "compliance": "m**5/N",
+    "inertance": "kg/m**4",
+    "resistance": "Pa*s/m**3",
+    "turbulent_resistance": "Pa*s**2/m**6",
     "dimensionless": "",
 }
 

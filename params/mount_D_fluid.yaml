@@ -1,0 +1,23 @@
+# Hydraulic mount D, non-linear fluid model (Eqs. 1-6, Fig. 5). The paper gives none of these
+# numbers (they are in its refs. [5, 6]); each is derived in paper_notes.md (A11) from mount D's
+# effective values at X = 2 mm p-p through Table 5, or from a stated physical estimate.
+type: fluid
+name: Hydraulic mount D, fluid model
+source: built for this replication, paper_notes.md A11
+decoupler: free
+k_r: 369 N/mm                                     # 379 N/mm less the bottom chamber's k_1 k_2/(k_1 + k_2)
+b_r: 142 N-s/m
+m_r: 0.3 kg                                       # rubber mass; F_T of Eq. (6) excludes it
+piston_area: 30 cm^2                              # A_r
+top_compliance: 2.616e-11 m^5/N                   # C_1 = A_r^2 / k_1, k_1 = 344 N/mm
+vacuum_pressure: -60 kPa                          # p_v: below it the top chamber softens
+vacuum_compliance_ratio: 4
+bottom_compliance: 9.0e-10 m^5/N                  # C_2 = A_r^2 / k_2, k_2 = 10 N/mm (C_2 >> C_1)
+track_inertance: 4.178e6 kg/m^4                   # I_i = m_ie / A_r^2, m_ie = 37.6 kg
+track_resistance: 8.4e6 Pa*s/m^3                  # R_i0: laminar, 8 mm x 0.21 m track, 4 mPa s fluid
+track_turbulent_resistance: 6.5e11 Pa*s^2/m^6     # R_i1: b_ie = 2300 N-s/m at X = 2 mm p-p near 15 Hz
+decoupler_inertance: 1575 kg/m^4                  # I_d = rho h / A_d, 3 mm plate clearance column
+decoupler_resistance: 5.56e6 Pa*s/m^3             # R_d0: b_de = A_r^2 R_d0 = 50 N-s/m << b_ie
+decoupler_turbulent_resistance: 1.3e8 Pa*s^2/m^6  # R_d1 = rho K / (2 A_d^2), K = 1
+decoupler_area: 20 cm^2                           # A_d
+decoupler_gap: 0.5 mm                             # l_g; l_ge = l_g A_d / A_r = 0.33 mm

@@ -1,0 +1,146 @@
+"""A virtual elastomer test rig for the non-linear mounts: sinusoidal piston, blocked base.
+
+The piston is driven with x(t) = X_a sin(2 pi f t), where X_a = X_pp / 2 is the amplitude and X_pp
+the peak-to-peak displacement (the paper's Fig. 8 quotes X_pp; paper_notes.md, A7). The model
+starts at rest and is integrated one period at a time until it is periodic: the state at the end
+of a period differs from the state one period earlier by less than ``tolerance`` (relative to the
+state's own scale) twice in a row, in the same mode. Periodicity is detected, never assumed.
+
+The dynamic stiffness is the first harmonic of the transmitted force over that of the
+displacement, K*(f, X) = F_T1 / X_1, with |K*| and the loss angle arg K* [deg].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hydromount.analysis.hybrid import ClearanceModel, simulate
+
+
+class NotPeriodicError(RuntimeError):
+    """No periodic steady state within the allowed number of periods."""
+
+
+@dataclass(frozen=True)
+class RigResult:
+    """One steady period on the rig."""
+
+    freq_hz: float
+    amplitude_pp_m: float
+    t_s: np.ndarray
+    """Times of the samples in the last period, starting at a whole number of periods [s]."""
+    displacement_m: np.ndarray
+    velocity_m_per_s: np.ndarray
+    transmitted_force_N: np.ndarray
+    states: np.ndarray
+    modes: np.ndarray
+    periods_to_steady_state: int
+    repeat_periods: int
+    """m: the steady state repeats after m forcing periods (1: periodic at the forcing frequency)."""
+    switches_per_period: float
+    input_work_J: float
+    dissipated_J: float
+    impact_loss_J: float
+
+    @property
+    def dynamic_stiffness(self) -> complex:
+        """K* = F_T1 / X_1 [N/m]: the DFT bin of the forcing frequency over the m-period record."""
+        n = len(self.t_s)
+        phase = np.exp(-2j * np.pi * self.repeat_periods * np.arange(n) / n)
+        return complex((self.transmitted_force_N * phase).sum() / (self.displacement_m * phase).sum())
+
+    @property
+    def energy_balance_error(self) -> float:
+        """(input work - dissipation - impact losses) / input work over the steady period [-]."""
+        return (self.input_work_J - self.dissipated_J - self.impact_loss_J) / self.input_work_J
+
+
+def run_rig(
+    model: ClearanceModel,
+    freq_hz: float,
+    amplitude_pp_m: float,
+    samples_per_period: int = 512,
+    tolerance: float = 1e-7,
+    max_periods: int = 300,
+    rtol: float = 1e-9,
+    method: str = "Radau",
+    max_subharmonic: int = 8,
+) -> RigResult:
+    """Drive ``model`` to its periodic steady state and return one repetition of it.
+
+    The steady state may repeat only after m > 1 forcing periods (a subharmonic response: the
+    decoupler need not visit the same stops every period); m is found, up to ``max_subharmonic``,
+    and the record spans m periods."""
+    omega = 2 * np.pi * freq_hz
+    amplitude = 0.5 * amplitude_pp_m
+    period = 1.0 / freq_hz
+
+    def piston(t):
+        return amplitude * np.sin(omega * t), amplitude * omega * np.cos(omega * t)
+
+    scale = model.state_scale(amplitude)
+    atol = rtol * scale  # per state, relative to its typical magnitude
+    # The quadrature states W, D grow without bound; they are not part of the periodic state.
+    periodic = np.array([not name.endswith("_J") for name in model.state_names])
+    y, mode = model.initial_state()
+    history = [(y[periodic] / scale[periodic], mode)]
+    for k in range(max_periods):
+        y, mode, _ = simulate(
+            model, piston, (k * period, (k + 1) * period), y, mode, rtol=rtol, atol=atol, method=method
+        )
+        history.append((y[periodic] / scale[periodic], mode))
+        repeat = _repeat_length(history, tolerance, max_subharmonic)
+        if repeat:
+            return _record(
+                model, piston, freq_hz, amplitude_pp_m, k + 1, repeat, y, mode, samples_per_period, rtol, atol, method
+            )
+    raise NotPeriodicError(
+        f"no periodic steady state (up to {max_subharmonic} periods long) after {max_periods} "
+        f"periods at {freq_hz:g} Hz, X = {amplitude_pp_m * 1e3:g} mm p-p"
+    )
+
+
+def _repeat_length(history, tolerance: float, max_subharmonic: int) -> int:
+    """The smallest m <= max_subharmonic such that the period-end states repeat after m periods,
+    for the last two period ends; 0 if none."""
+    for m in range(1, max_subharmonic + 1):
+        if len(history) < m + 3:
+            break
+        if all(
+            history[-j][1] == history[-j - m][1] and np.abs(history[-j][0] - history[-j - m][0]).max() < tolerance
+            for j in (1, 2)
+        ):
+            return m
+    return 0
+
+
+def _record(model, piston, freq_hz, amplitude_pp_m, periods, repeat, y, mode, samples, rtol, atol, method) -> RigResult:
+    period = 1.0 / freq_hz
+    t0 = periods * period
+    t_eval = t0 + repeat * period * np.arange(samples * repeat) / (samples * repeat)
+    y_end, _, trajectory = simulate(
+        model, piston, (t0, t0 + repeat * period), y, mode, t_eval=t_eval, rtol=rtol, atol=atol, method=method
+    )
+    t_s, states, modes = trajectory.arrays()
+    x, v = np.array([piston(t) for t in t_s]).T
+    force = np.array([model.transmitted_force(t, s, xi, vi) for t, s, xi, vi in zip(t_s, states, x, v, strict=True)])
+    work_index = model.state_names.index("work_J")
+    dissipated_index = model.state_names.index("dissipated_J")
+    return RigResult(
+        freq_hz=freq_hz,
+        amplitude_pp_m=amplitude_pp_m,
+        t_s=t_s,
+        displacement_m=x,
+        velocity_m_per_s=v,
+        transmitted_force_N=force,
+        states=states,
+        modes=modes,
+        periods_to_steady_state=periods,
+        repeat_periods=repeat,
+        switches_per_period=len(trajectory.switches) / repeat,
+        input_work_J=float(y_end[work_index] - y[work_index]),
+        dissipated_J=float(y_end[dissipated_index] - y[dissipated_index]),
+        impact_loss_J=float(trajectory.impact_loss_J),
+    )

@@ -1,0 +1,143 @@
+"""The approximate clearance model of the hydraulic mount, Eqs. (7)-(12), Fig. 6, on a blocked base.
+
+Effective parameters come from the fluid model's physical ones through Table 5 (never typed
+twice): m_ie = A_r^2 I_i, m_de = A_r^2 I_d, b_ie = A_r^2 R_i, b_de = A_r^2 R_d, k_1 = A_r^2 / C_1,
+k_2 = A_r^2 / C_2, l_ge = l_g A_d / A_r. The model is linear in each state: its resistances and
+compliances are constants, evaluated for the nominal excitation (the paper: "all non-linear
+parameters are modeled as a function of the nominal excitation amplitude X"; paper_notes.md, A13).
+
+States: x_ie, v_ie (absolute displacement and velocity of m_ie), x_de, v_de (displacement and
+velocity of m_de relative to m_ie, 0 <= x_de <= l_ge), W, D (input work and dissipation).
+
+    decoupled (8b):  m_de (x_de'' + x_ie'') + b_de x_de' = F_1 - F_2
+              (9b):  m_ie x_ie'' + b_ie x_ie' = b_de x_de'
+    coupled  (10b):  (m_ie + m_de) x_ie'' + b_ie x_ie' = F_1 - F_2,  x_de = 0 or l_ge
+    F_1 = k_1 (x - x_ie - x_de),  F_2 = k_2 (x_ie + x_de),  F_T = k_r x + b_r x' + F_1   (11)
+
+F_1 and F_2 use x_ie + x_de in both states, as Eqs. (8)-(9) and (11) do; Eq. (10b) as printed
+uses x_ie alone, which at the upper stop would shift both springs by l_ge (paper_notes.md, A12).
+
+Contact force. In the coupled state m_de rides on m_ie; the force N that m_de exerts on m_ie
+(positive upward, i.e. in +x_de) follows from the m_ie equation with x_de' = 0:
+
+    N = m_ie x_ie'' + b_ie x_ie' = [m_ie (F_1 - F_2) + m_de b_ie x_ie'] / (m_ie + m_de).
+
+At the upper stop N >= 0 keeps the contact, at the lower N <= 0. This is Eq. (12a) evaluated with
+the acceleration of the coupled equations, and it is exactly the sign of the relative acceleration
+that the free equations (8b)-(9b) would give at x_de' = 0: released when N changes sign, m_de
+always moves away from the stop. Eq. (12b) drops the m_de term, and with it that guarantee.
+
+Impact: plastic, momentum conserved: v_ie+ = v_ie + m_de v_de / (m_ie + m_de), v_de+ = 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
+from hydromount.params import FluidMountSpec
+
+
+@dataclass(frozen=True)
+class EffectiveParameters:
+    """Table 5's effective parameters (SI) of a fluid mount, at a flow amplitude for R_i(q)."""
+
+    k_r: float
+    b_r: float
+    k_1: float
+    k_2: float
+    m_ie: float
+    m_de: float
+    b_ie: float
+    b_de: float
+    l_ge: float
+
+
+def effective_parameters(
+    fluid: FluidMountSpec, track_flow_amplitude: float = 0.0, decoupler_flow_amplitude: float = 0.0
+) -> EffectiveParameters:
+    """Table 5. A turbulent resistance R_0 + R_1 |q| enters at its describing-function value
+    R_0 + 8/(3 pi) R_1 Q for a harmonic flow of amplitude Q [m^3/s] (0: the laminar value)."""
+    area_sq = fluid.piston_area**2
+    r_i = fluid.track_resistance + 8 / (3 * np.pi) * fluid.track_turbulent_resistance * track_flow_amplitude
+    r_d = fluid.decoupler_resistance + 8 / (3 * np.pi) * fluid.decoupler_turbulent_resistance * decoupler_flow_amplitude
+    return EffectiveParameters(
+        k_r=fluid.k_r,
+        b_r=fluid.b_r,
+        k_1=area_sq / fluid.top_compliance,
+        k_2=area_sq / fluid.bottom_compliance,
+        m_ie=area_sq * fluid.track_inertance,
+        m_de=area_sq * fluid.decoupler_inertance,
+        b_ie=area_sq * r_i,
+        b_de=area_sq * r_d,
+        l_ge=fluid.decoupler_gap * fluid.decoupler_area / fluid.piston_area,
+    )
+
+
+class ApproximateMountModel(ClearanceModel):
+    state_names = ("x_ie_m", "v_ie_m_per_s", "x_de_m", "v_de_m_per_s", "work_J", "dissipated_J")
+    n_states = 6
+
+    def __init__(self, parameters: EffectiveParameters):
+        self.p = parameters
+        self.gap_length = parameters.l_ge
+
+    def initial_state(self) -> tuple[np.ndarray, str]:
+        return np.array([0.0, 0.0, 0.5 * self.gap_length, 0.0, 0.0, 0.0]), FREE
+
+    def elastic_forces(self, y, x) -> tuple[float, float]:
+        """F_1 = k_1 (x - x_ie - x_de), F_2 = k_2 (x_ie + x_de) [N]."""
+        volume = y[0] + y[2]
+        return self.p.k_1 * (x - volume), self.p.k_2 * volume
+
+    def derivative(self, t, y, mode, x, v):
+        p = self.p
+        v_ie, v_de = y[1], y[3]
+        f1, f2 = self.elastic_forces(y, x)
+        force_t = p.k_r * x + p.b_r * v + f1
+        if mode == FREE:
+            a_ie = (p.b_de * v_de - p.b_ie * v_ie) / p.m_ie
+            a_de = (f1 - f2 - p.b_de * v_de) / p.m_de - a_ie
+            dissipated = p.b_ie * v_ie**2 + p.b_de * v_de**2
+            return np.array([v_ie, a_ie, v_de, a_de, force_t * v, dissipated + p.b_r * v**2])
+        a_ie = (f1 - f2 - p.b_ie * v_ie) / (p.m_ie + p.m_de)
+        return np.array([v_ie, a_ie, 0.0, 0.0, force_t * v, p.b_ie * v_ie**2 + p.b_r * v**2])
+
+    def contact_force(self, y, x) -> float:
+        """N, the force m_de exerts on m_ie in the coupled state [N] (module docstring)."""
+        p = self.p
+        f1, f2 = self.elastic_forces(y, x)
+        return (p.m_ie * (f1 - f2) + p.m_de * p.b_ie * y[1]) / (p.m_ie + p.m_de)
+
+    def gap(self, y):
+        return y[2]
+
+    def pressing_force(self, t, y, mode, x, v):
+        n = self.contact_force(y, x)
+        return n if mode == UPPER else -n
+
+    def impact(self, y, stop):
+        p = self.p
+        total = p.m_ie + p.m_de
+        after = y.copy()
+        after[1] = y[1] + p.m_de * y[3] / total
+        after[3] = 0.0
+        lost = 0.5 * p.m_ie * p.m_de / total * y[3] ** 2
+        return after, lost
+
+    def at_stop(self, y, stop):
+        y = y.copy()
+        y[2] = self.gap_length if stop == UPPER else 0.0
+        if stop in (UPPER, LOWER):
+            y[3] = 0.0
+        return y
+
+    def transmitted_force(self, t, y, x, v):
+        return self.p.k_r * x + self.p.b_r * v + self.elastic_forces(y, x)[0]
+
+    def state_scale(self, amplitude_m: float) -> np.ndarray:
+        energy = (self.p.k_r + self.p.k_1) * amplitude_m**2
+        speed = amplitude_m * 2 * np.pi * 50.0
+        return np.array([amplitude_m, speed, amplitude_m, speed, energy, energy])

@@ -1,0 +1,117 @@
+"""The non-linear fluid model of the hydraulic mount, Eqs. (1)-(6), Fig. 5, on a blocked base.
+
+States (SI): p_1, p_2 [Pa] chamber pressures; q_i, q_d [m^3/s] flows through the inertia track
+and the decoupler; V_d [m^3] the volume the decoupler plate has swept (its gap coordinate is
+V_d / A_d in [0, l_g]); W, D [J] the input work and the dissipated energy (quadratures).
+
+    C_1(p_1) p_1' = A_r x' - q_i - q_d                    (2)
+    C_2      p_2' = q_i + q_d                             (3)
+    I_d q_d' = p_1 - p_2 - R_d(q_d) q_d   (free)          (4)
+    I_i q_i' = p_1 - p_2 - R_i(q_i) q_i                   (5)
+    F_T = k_r x + b_r x' + A_r p_1                        (6)
+
+With the plate at a stop, q_d = 0 and V_d is frozen; the plate is pressed into the stop by
+(p_1 - p_2) A_d (upper stop; the opposite at the lower), which is Eq. (4) itself at q_d = 0, so
+releasing it when that force changes sign is consistent with the free dynamics. Hitting a stop
+stops the decoupler flow (plastic impact): the kinetic energy I_d q_d^2 / 2 is lost. A fixed
+decoupler is a plate that never leaves its closed position.
+
+The compliance of the top chamber has two stages (vacuum-induced asymmetry): C_1 above the
+stage pressure p_v, ratio * C_1 below it, blended smoothly over +-5 kPa so that the integrator
+sees a continuous right-hand side. R(q) = R_0 + R_1 |q| (laminar plus turbulent loss).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
+from hydromount.params import FluidMountSpec
+
+_STAGE_BLEND_PA = 5e3
+
+
+class FluidMountModel(ClearanceModel):
+    state_names = ("p1_Pa", "p2_Pa", "q_i_m3_per_s", "q_d_m3_per_s", "V_d_m3", "work_J", "dissipated_J")
+    n_states = 7
+
+    def __init__(self, spec: FluidMountSpec):
+        self.spec = spec
+        self.gap_length = spec.decoupler_gap
+        self.fixed = spec.decoupler == "fixed"
+
+    # -- constitutive laws -------------------------------------------------------------------------
+
+    def top_compliance(self, p1: float) -> float:
+        """C_1(p_1) [m^5/N]: the vacuum stage softens the top chamber below p_v."""
+        s = self.spec
+        weight = 0.5 * (1.0 - np.tanh((p1 - s.vacuum_pressure) / _STAGE_BLEND_PA))
+        return s.top_compliance * (1.0 + (s.vacuum_compliance_ratio - 1.0) * weight)
+
+    def track_resistance(self, q: float) -> float:
+        return self.spec.track_resistance + self.spec.track_turbulent_resistance * abs(q)
+
+    def decoupler_resistance(self, q: float) -> float:
+        return self.spec.decoupler_resistance + self.spec.decoupler_turbulent_resistance * abs(q)
+
+    # -- ClearanceModel ----------------------------------------------------------------------------
+
+    def initial_state(self) -> tuple[np.ndarray, str]:
+        """At rest, the plate mid-gap (free decoupler) or closed at its lower stop (fixed)."""
+        volume = 0.0 if self.fixed else 0.5 * self.gap_length * self.spec.decoupler_area
+        return np.array([0.0, 0.0, 0.0, 0.0, volume, 0.0, 0.0]), (LOWER if self.fixed else FREE)
+
+    def derivative(self, t, y, mode, x, v):
+        s = self.spec
+        p1, p2, q_i, q_d = y[0], y[1], y[2], y[3]
+        r_i = self.track_resistance(q_i)
+        dq_i = (p1 - p2 - r_i * q_i) / s.track_inertance
+        if mode == FREE:
+            r_d = self.decoupler_resistance(q_d)
+            dq_d = (p1 - p2 - r_d * q_d) / s.decoupler_inertance
+            dissipated = r_i * q_i**2 + r_d * q_d**2
+        else:
+            q_d, dq_d = 0.0, 0.0
+            dissipated = r_i * q_i**2
+        dp1 = (s.piston_area * v - q_i - q_d) / self.top_compliance(p1)
+        dp2 = (q_i + q_d) / s.bottom_compliance
+        force = s.k_r * x + s.b_r * v + s.piston_area * p1
+        return np.array([dp1, dp2, dq_i, dq_d, q_d, force * v, dissipated + s.b_r * v**2])
+
+    def gap(self, y):
+        return y[4] / self.spec.decoupler_area
+
+    def pressing_force(self, t, y, mode, x, v):
+        if self.fixed:
+            return np.inf  # never released
+        push = (y[0] - y[1]) * self.spec.decoupler_area
+        return push if mode == UPPER else -push
+
+    def impact(self, y, stop):
+        lost = 0.5 * self.spec.decoupler_inertance * y[3] ** 2
+        after = y.copy()
+        after[3] = 0.0
+        return after, lost
+
+    def at_stop(self, y, stop):
+        y = y.copy()
+        y[4] = self.gap_length * self.spec.decoupler_area if stop == UPPER else 0.0
+        if stop in (UPPER, LOWER):
+            y[3] = 0.0
+        return y
+
+    def transmitted_force(self, t, y, x, v):
+        s = self.spec
+        return s.k_r * x + s.b_r * v + s.piston_area * y[0]
+
+    def state_scale(self, amplitude_m: float) -> np.ndarray:
+        """Typical magnitudes of the states at a piston amplitude [m] (tolerances, convergence)."""
+        s = self.spec
+        pressure = s.piston_area * amplitude_m / s.top_compliance
+        flow = s.piston_area * amplitude_m * 2 * np.pi * 50.0
+        volume = s.piston_area * amplitude_m
+        energy = (s.k_r + s.piston_area**2 / s.top_compliance) * amplitude_m**2
+        return np.array([pressure, pressure, flow, flow, volume, energy, energy])
+
+    def chamber_pressures(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return y[..., 0], y[..., 1]
