@@ -28,7 +28,7 @@ properties:
       force_freq_hz: {type: number, exclusiveMinimum: 0}
       duration_s: {type: number, exclusiveMinimum: 0}
       sample_rate_hz: {type: number, exclusiveMinimum: 0}
-      window: {enum: [rectangular, hann]}
+      window: {enum: [end_taper, rectangular, hann]}
     required: [force_amplitude_n, force_freq_hz, duration_s, sample_rate_hz, window]
     additionalProperties: false
 required: [vehicle, mounts, paper_results, replication_notes, fig4, fig9]

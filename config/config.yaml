@@ -19,4 +19,4 @@ fig9:
   force_freq_hz: 10.0
   duration_s: 20.0
   sample_rate_hz: 200.0
-  window: rectangular
+  window: end_taper

@@ -79,6 +79,48 @@ fig4_accelerance:
       band_hz: [13.0, 18.0]
       threshold: 6
       unit: dB
+    # "Minor discrepancies exist between the quasi-linear model predictions and the direct
+    # inversion method": held to 3 dB on average and 6 dB at most over 1-50 Hz (our thresholds).
+    - quantity: "Fig. 4(a) quasi-linear vs direct inversion: mean level difference"
+      text: "minor discrepancies exist between the quasi-linear model predictions and the direct inversion method"
+      kind: level_difference_mean
+      select: {response: engine, excitation: engine}
+      reference_mount: quasi_linear
+      mount: direct_inversion
+      band_hz: [1.0, 50.0]
+      threshold: 3
+      direction: at_most
+      unit: dB
+    - quantity: "Fig. 4(a) quasi-linear vs direct inversion: largest level difference"
+      text: "minor discrepancies exist between the quasi-linear model predictions and the direct inversion method"
+      kind: level_difference_max
+      select: {response: engine, excitation: engine}
+      reference_mount: quasi_linear
+      mount: direct_inversion
+      band_hz: [1.0, 50.0]
+      threshold: 6
+      direction: at_most
+      unit: dB
+    - quantity: "Fig. 4(b) quasi-linear vs direct inversion: mean level difference"
+      text: "minor discrepancies exist between the quasi-linear model predictions and the direct inversion method"
+      kind: level_difference_mean
+      select: {response: front_body, excitation: front_wheel}
+      reference_mount: quasi_linear
+      mount: direct_inversion
+      band_hz: [1.0, 50.0]
+      threshold: 3
+      direction: at_most
+      unit: dB
+    - quantity: "Fig. 4(b) quasi-linear vs direct inversion: largest level difference"
+      text: "minor discrepancies exist between the quasi-linear model predictions and the direct inversion method"
+      kind: level_difference_max
+      select: {response: front_body, excitation: front_wheel}
+      reference_mount: quasi_linear
+      mount: direct_inversion
+      band_hz: [1.0, 50.0]
+      threshold: 6
+      direction: at_most
+      unit: dB
 fig9_displacement_spectra:
   source: Fig. 9 and the text about it
   claims:
@@ -110,7 +152,7 @@ fig9_displacement_spectra:
       unit: Hz
     - quantity: "Fig. 9 vehicle pitch resonance: change of the front body level by the hydraulic mount"
       text: "is also affected due to a coupling between hydraulic mount and other vehicle components"
-      kind: peak_reduction
+      kind: peak_change
       select: {dof: front_body}
       reference_mount: rubber
       mount: quasi_linear

@@ -3,12 +3,19 @@
 # The reasoning and the numbers behind each are in paper_notes.md.
 "Fig. 9 engine bounce resonance (rubber), engine spectrum: peak frequency": >-
   not replicated: the transient's engine bounce peak sits at the modal 7.96 Hz (Table 3: 8.0) for every
-  record of 5-40 s with either window (tested); 8.4 Hz is the engine bounce of a rubber mount of 344 N/mm (mount D's k_1),
+  record of 5-40 s and every window (tested); 8.4 Hz is the engine bounce of a rubber mount of 344 N/mm (mount D's k_1),
   a possible mix-up in the paper's simulation (paper_notes.md, A10)
 "Fig. 9 engine bounce resonance: reduction by the quasi-linear hydraulic mount": >-
   not replicated to 5 dB: the reduction at the transient's engine bounce peak depends on the window the
-  paper does not state: 29 dB with the rectangular window used here, 79 dB with a Hann window; 40 dB lies
-  between (paper_notes.md, A9)
+  paper does not state: 28 dB with the end taper used here (29 dB rectangular), 78 dB with a Hann window;
+  40 dB lies between (paper_notes.md, A9)
 "Fig. 4(b) vehicle pitch resonance (rubber): peak frequency": >-
-  the rubber-mount pitch peak is at the modal 15.26 Hz (Table 3: 15.3); the text calls the same
-  resonance "around 15 Hz" for Fig. 9
+  the rubber-mount pitch peak is at the modal 15.26 Hz (Table 3: 15.3); it is within tolerance only
+  because "around" is held to 1 Hz (the text calls the same resonance "around 15 Hz" for Fig. 9)
+"Fig. 4(a) quasi-linear vs direct inversion: largest level difference": >-
+  not replicated: the two methods differ by up to 14 dB near the out-of-phase coupled mode (16.7 Hz), where
+  the inertia of m_ie, which direct inversion leaves out (F_T ~= F), matters most; minor elsewhere
+  (paper_notes.md, A8)
+"Fig. 4(b) quasi-linear vs direct inversion: largest level difference": >-
+  not replicated: up to 12 dB near the out-of-phase coupled mode (16.5 Hz); see the Fig. 4(a) row
+  (paper_notes.md, A8)

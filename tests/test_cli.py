@@ -140,3 +140,77 @@ def test_modal_and_spectra_refuse_a_dynamic_stiffness_table(tmp_path, capsys):
     assert "no modes" in capsys.readouterr().err and not out.exists()
     code = main(["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"d={mount}", "--out", str(out)])
     assert code == EXIT_BAD_INPUT and not out.exists()
+
+
+@pytest.mark.parametrize(
+    "arguments",
+    [
+        ["frf", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--freq-max-hz", "inf"],
+        ["frf", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--freq-step-hz", "nan"],
+        ["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--duration-s", "0.001"],
+        ["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--duration-s", "inf"],
+        ["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--duration-s", "1e6"],
+        ["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--force-amplitude-n", "nan"],
+        ["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--force-amplitude-n", "0"],
+        ["spectra", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--window", "han"],
+        ["stiffness", "--mount", str(QUASI_LINEAR_FILE), "--amplitude-pp-mm", "inf"],
+        ["stiffness", "--mount", str(QUASI_LINEAR_FILE), "--amplitude-pp-mm", "2", "--amplitude-pp-mm", "2"],
+    ],
+)
+def test_bad_numeric_options_are_clear_errors(tmp_path, capsys, arguments):
+    out = tmp_path / "out.csv"
+    assert main([*arguments, "--out", str(out)]) == EXIT_BAD_INPUT
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_empty_mount_label_is_refused(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["frf", "--vehicle", str(VEHICLE_FILE), "--mount", f"={RUBBER_FILE}", "--out", str(tmp_path / "o.csv")])
+    assert exit_info.value.code == 2 and "both parts" in capsys.readouterr().err
+
+
+def test_plot_commands_check_their_input(tmp_path, capsys):
+    modes = tmp_path / "modes.csv"
+    assert main(["modal", "--vehicle", str(VEHICLE_FILE), "--mount", str(RUBBER_FILE), "--out", str(modes)]) == 0
+    empty = tmp_path / "empty.csv"
+    empty.write_text("")
+    frf_csv = tmp_path / "frf.csv"
+    assert main(["frf", "--vehicle", str(VEHICLE_FILE), "--mount", f"rubber={RUBBER_FILE}", "--out", str(frf_csv)]) == 0
+    for command, table, out in (
+        ("plot-frf", modes, "f.png"),
+        ("plot-frf", empty, "f.png"),
+        ("plot-spectra", frf_csv, "s.png"),
+        ("plot-frf", frf_csv, "f.xyz"),
+    ):
+        option = "--frf" if command == "plot-frf" else "--spectra"
+        assert main([command, option, str(table), "--out", str(tmp_path / out)]) == EXIT_BAD_INPUT
+        err = capsys.readouterr().err
+        assert err.startswith("error: ") and not (tmp_path / out).exists(), err
+
+
+def test_stiffness_tables_from_spreadsheets_and_with_bad_frequencies(tmp_path, capsys):
+    table = tmp_path / "k.csv"
+    mount = tmp_path / "di.yaml"
+    mount.write_text("type: dynamic_stiffness_table\nname: D\ntable: k.csv\namplitude_pp: 2 mm\n")
+    out = tmp_path / "frf.csv"
+    base = [
+        "frf",
+        "--vehicle",
+        str(VEHICLE_FILE),
+        "--mount",
+        f"d={mount}",
+        "--freq-min-hz",
+        "1",
+        "--freq-max-hz",
+        "2",
+        "--out",
+        str(out),
+    ]
+    rows = "freq_hz,amplitude_pp_mm,re_N_per_m,im_N_per_m\n0.5,2,4e5,1e4\n3,2,4e5,2e4\n"
+    table.write_text("\ufeff" + rows, encoding="utf-8")  # a byte-order mark, as spreadsheets write it
+    assert main(base) == 0
+    table.write_text(rows.replace("0.5,2", "-1,2"))
+    out.unlink()
+    assert main(base) == EXIT_BAD_INPUT and "must be positive" in capsys.readouterr().err and not out.exists()

@@ -26,7 +26,11 @@ def test_direct_solve_equals_modal_superposition(request, fixture):
     """Relative to each FRF's peak over 1-50 Hz (pointwise, deep anti-resonances 9 orders below
     the peak are dominated by rounding in the modal sum)."""
     network = request.getfixturevalue(fixture)
-    assert _peak_relative_error(receptance(network, FREQ_HZ), modal_receptance(network, FREQ_HZ)) < 1e-9
+    direct, modal = receptance(network, FREQ_HZ), modal_receptance(network, FREQ_HZ)
+    assert _peak_relative_error(direct, modal) < 1e-9
+    # Pointwise too, where no cancellation is involved: every driving point, every frequency.
+    drive_direct, drive_modal = np.diagonal(direct, axis1=1, axis2=2), np.diagonal(modal, axis1=1, axis2=2)
+    assert np.max(np.abs(drive_direct - drive_modal) / np.abs(drive_direct)) < 1e-9
 
 
 @pytest.mark.parametrize("fixture", ["rubber_network", "quasi_linear_network"])
@@ -139,6 +143,38 @@ def test_direct_inversion_is_exact_for_m_ie_inertia_relative_to_the_body():
     # and on the rig the transmitted force equals the driving-point force
     stiffness = blocked_dynamic_stiffness(mount, FREQ_HZ)
     np.testing.assert_allclose(stiffness.transmitted, stiffness.driving_point, rtol=1e-12)
+
+
+def test_direct_inversion_through_the_table_equals_the_exact_stiffness(tmp_path):
+    """Fig. 4's direct-inversion curve is read through the 0.25 Hz table; it must equal the FRF with
+    the exact K*_dp element to 1e-4 of each FRF's peak (0.004 dB)."""
+    from hydromount.cli import main
+
+    table = tmp_path / "k.csv"
+    assert (
+        main(
+            [
+                "stiffness",
+                "--mount",
+                str(QUASI_LINEAR_FILE),
+                "--freq-min-hz",
+                "0.5",
+                "--freq-max-hz",
+                "60",
+                "--freq-step-hz",
+                "0.25",
+                "--out",
+                str(table),
+            ]
+        )
+        == 0
+    )
+    mount_file = tmp_path / "di.yaml"
+    mount_file.write_text(f"type: dynamic_stiffness_table\nname: D\ntable: {table.name}\namplitude_pp: 2 mm\n")
+    lumped = load_network(VEHICLE_FILE, QUASI_LINEAR_FILE)
+    exact = _direct_inversion(lumped, mount_from_spec(load_mount(QUASI_LINEAR_FILE)))
+    tabulated = load_network(VEHICLE_FILE, mount_file)
+    assert _peak_relative_error(receptance(exact, FREQ_HZ), receptance(tabulated, FREQ_HZ)) < 1e-4
 
 
 def test_table_mount_interpolates_the_stiffness_it_was_built_from(tmp_path):

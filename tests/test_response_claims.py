@@ -16,13 +16,39 @@ from hydromount.studies.responses import SpectrumSettings, displacement_spectra,
 
 FORCE = HarmonicForce("engine", 1000.0, 10.0)
 LINEAR_MOUNTS = {"rubber": RUBBER_FILE, "quasi_linear": QUASI_LINEAR_FILE}
+DIRECT_INVERSION_FILE = VEHICLE_FILE.parent / "mount_D_direct_inversion.yaml"
 
 
 @pytest.fixture(scope="module")
-def fig4_table():
+def fig4_table(tmp_path_factory):
+    """Fig. 4's table, with the direct-inversion mount reading a stiffness table built here."""
+    from hydromount.cli import main
+
+    directory = tmp_path_factory.mktemp("fig4")
+    table = directory / "k.csv"
+    assert (
+        main(
+            [
+                "stiffness",
+                "--mount",
+                str(QUASI_LINEAR_FILE),
+                "--freq-min-hz",
+                "0.5",
+                "--freq-max-hz",
+                "60",
+                "--freq-step-hz",
+                "0.25",
+                "--out",
+                str(table),
+            ]
+        )
+        == 0
+    )
+    mount = directory / "di.yaml"
+    mount.write_text("type: dynamic_stiffness_table\nname: D\ntable: k.csv\namplitude_pp: 2 mm\n")
     return frf_table(
         VEHICLE_FILE,
-        LINEAR_MOUNTS,
+        {**LINEAR_MOUNTS, "direct_inversion": mount},
         [("engine", "engine"), ("front_body", "front_wheel")],
         frequency_grid(1.0, 50.0, 0.05),
     )
@@ -37,13 +63,25 @@ def _claims(paper, study):
     return {c["quantity"]: c for c in paper[study]["claims"]}
 
 
-def test_fig4_claims_hold(paper, fig4_table):
-    rows = build_replication(paper, {"fig4_accelerance": fig4_table})
-    assert len(rows) == len(paper["fig4_accelerance"]["claims"]) == 4
-    assert rows["within_tolerance"].all(), rows
+def test_fig4_claims(paper, fig4_table):
+    """All Fig. 4 claims hold except the largest quasi-linear vs direct-inversion differences,
+    which are not "minor" near the out-of-phase coupled mode (paper_notes.md, A8)."""
+    rows = build_replication(paper, {"fig4_accelerance": fig4_table}).set_index("quantity")
+    assert len(rows) == len(paper["fig4_accelerance"]["claims"]) == 8
+    failed = set(rows.index[~rows["within_tolerance"].astype(bool)])
+    assert failed == {
+        "Fig. 4(a) quasi-linear vs direct inversion: largest level difference",
+        "Fig. 4(b) quasi-linear vs direct inversion: largest level difference",
+    }
+    # where the methods differ most: the out-of-phase coupled mode, 16.6 Hz
+    levels = fig4_table[fig4_table["response"] == "engine"].pivot_table(
+        index="freq_hz", columns="mount", values="mag_db"
+    )
+    difference = (levels["quasi_linear"] - levels["direct_inversion"]).abs()
+    assert 16.0 <= difference.idxmax() <= 17.5
 
 
-def test_fig4_hydraulic_mount_lowers_both_resonances_but_not_the_mass_line(fig4_table):
+def test_fig4_engine_accelerance_tends_to_the_mass_line_for_every_mount(fig4_table):
     """Above every resonance the engine accelerance is the engine's mass line, whichever mount."""
     at_50 = fig4_table[(fig4_table["freq_hz"] == 50.0) & (fig4_table["response"] == "engine")]
     assert np.ptp(at_50["mag_db"]) < 1.0
@@ -72,6 +110,8 @@ def test_every_failed_row_is_explained(paper, fig4_table, fig9_table):
     rows = build_replication(paper, {"fig4_accelerance": fig4_table, "fig9_displacement_spectra": fig9_table}, notes)
     failed = rows[~rows["within_tolerance"].astype(bool)]
     assert set(failed["quantity"]) == {
+        "Fig. 4(a) quasi-linear vs direct inversion: largest level difference",
+        "Fig. 4(b) quasi-linear vs direct inversion: largest level difference",
         "Fig. 9 engine bounce resonance (rubber), engine spectrum: peak frequency",
         "Fig. 9 engine bounce resonance: reduction by the quasi-linear hydraulic mount",
     }
@@ -79,7 +119,7 @@ def test_every_failed_row_is_explained(paper, fig4_table, fig9_table):
 
 
 @pytest.mark.parametrize("duration_s", [5.0, 10.0, 20.0, 40.0])
-@pytest.mark.parametrize("window", ["rectangular", "hann"])
+@pytest.mark.parametrize("window", ["end_taper", "rectangular", "hann"])
 def test_fig9_engine_bounce_peak_is_the_modal_frequency_whatever_the_record(paper, duration_s, window):
     """Explanation of the 8.4 Hz row: no record of 5-40 s or window moves the peak off 7.96 Hz."""
     claim = _claims(paper, "fig9_displacement_spectra")[
@@ -113,3 +153,19 @@ def test_fig9_40_dB_lies_between_the_rectangular_and_hann_readings(paper, fig9_t
     rectangular = claim_value(claim, fig9_table)
     hann = claim_value(claim, displacement_spectra(VEHICLE_FILE, LINEAR_MOUNTS, FORCE, SpectrumSettings(window="hann")))
     assert 20 < rectangular < claim["paper"] < hann
+
+
+def test_end_taper_removes_the_record_cut_and_keeps_the_resonances(fig9_table):
+    """The record starts at rest but is cut at x_p(T) != 0; without the end taper the cut's 1/f
+    leakage dominates above ~20 Hz (paper_notes.md, A9). With it, the 50 Hz level falls far below
+    the rectangular window's, while the transient's engine bounce peak keeps its level."""
+    rectangular = displacement_spectra(
+        VEHICLE_FILE, {"quasi_linear": QUASI_LINEAR_FILE}, FORCE, SpectrumSettings(window="rectangular")
+    )
+
+    def level(table, freq_hz):
+        rows = table[(table["dof"] == "engine") & (table["mount"] == "quasi_linear")].set_index("freq_hz")
+        return rows["mag_db"].loc[freq_hz]
+
+    assert level(fig9_table, 50.0) < level(rectangular, 50.0) - 20
+    assert abs(level(fig9_table, 10.0) - level(rectangular, 10.0)) < 0.05

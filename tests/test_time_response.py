@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hydromount.analysis.frf import receptance
+from hydromount.analysis.frf import modal_receptance, receptance
 from hydromount.analysis.spectra import amplitude_spectrum
 from hydromount.analysis.transient import HarmonicForce, exact_response, integrate, steady_state_response
 
@@ -51,7 +51,8 @@ def test_steady_state_part_matches_the_frf_at_10_hz(request, fixture):
     network = request.getfixturevalue(fixture)
     t_s = 150.0 + np.arange(0, 1.0, 1 / 400)
     late = exact_response(network, FORCE, np.concatenate([[0.0], t_s]))
-    h = receptance(network, [10.0], excitation="engine")[0, :, 0]
+    # H from the modal superposition: independent of the direct solve the exact response uses.
+    h = modal_receptance(network, [10.0])[0, :, network.index("engine")]
     expected = np.imag(h[None, :] * FORCE.amplitude_N * np.exp(2j * np.pi * 10.0 * t_s)[:, None])
     scale = np.abs(expected).max(axis=0)
     assert (np.abs(late.displacement_m[1:] - expected).max(axis=0) / scale).max() < 1e-6
@@ -70,9 +71,9 @@ def test_forced_line_of_the_fig9_record_reads_the_frf(rubber_network):
     assert np.max(np.abs(amplitude[line] - h) / h) < 0.01
 
 
-@pytest.mark.parametrize("window", ["rectangular", "hann"])
-def test_spectrum_of_a_sinusoid_on_a_bin_reads_its_amplitude(window):
+@pytest.mark.parametrize(("window", "rel"), [("rectangular", 1e-9), ("hann", 1e-9), ("end_taper", 1e-3)])
+def test_spectrum_of_a_sinusoid_on_a_bin_reads_its_amplitude(window, rel):
     t_s = np.arange(0, 4.0, 1 / 100)
     freq_hz, amplitude = amplitude_spectrum(0.7 * np.sin(2 * np.pi * 12.5 * t_s + 0.3), 100.0, window)
     assert freq_hz[np.argmax(amplitude)] == 12.5
-    assert amplitude.max() == pytest.approx(0.7, rel=1e-9)
+    assert amplitude.max() == pytest.approx(0.7, rel=rel)

@@ -23,15 +23,43 @@ def _key_value(text: str) -> tuple[str, str]:
     if "=" not in text:
         raise argparse.ArgumentTypeError(f"expected NAME=PATH, got {text!r}")
     name, path = text.split("=", 1)
+    if not name or not path:
+        raise argparse.ArgumentTypeError(f"expected NAME=PATH with both parts, got {text!r}")
     return name, path
 
 
-def _read_csv(path: str):
+def _read_csv(path: str, required: tuple[str, ...] = (), what: str = ""):
+    """Read a result CSV; a missing file, an empty one or missing columns are usage errors."""
     import pandas as pd
 
     if not Path(path).is_file():
         raise UsageError(f"{path}: no such result file")
-    return pd.read_csv(path)
+    try:
+        table = pd.read_csv(path)
+    except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError) as exc:
+        raise UsageError(f"{path}: not a readable CSV table ({exc})") from None
+    missing = [c for c in required if c not in table.columns]
+    if missing:
+        raise UsageError(f"{path}: columns: missing {', '.join(missing)}" + (f"; expected {what}" if what else ""))
+    if required and table.empty:
+        raise UsageError(f"{path}: has no rows")
+    return table
+
+
+def _finite_positive(option: str, *values: float) -> None:
+    import math
+
+    for value in values:
+        if not (math.isfinite(value) and value > 0):
+            raise UsageError(f"{option}: must be a finite positive number, got {value!r}")
+
+
+def _save(fig, out: str) -> None:
+    from hydromount.plots import save_figure
+
+    if Path(out).suffix.lower() not in (".png", ".pdf", ".svg"):
+        raise UsageError(f"--out {out}: the figure format is chosen by the extension: .png, .pdf or .svg")
+    save_figure(fig, out)
 
 
 # ---- subcommands ----------------------------------------------------------------------------------
@@ -136,17 +164,15 @@ def cmd_rubber_damping(args) -> None:
 
 def cmd_modeshape_figure(args) -> None:
     from hydromount.model import load_network
-    from hydromount.plots import mode_shape_figure, save_figure
+    from hydromount.plots import mode_shape_figure
     from hydromount.studies.modal_tables import element_table
 
     network = load_network(args.vehicle, args.mount)
-    shapes = _read_csv(args.shapes)
-    required = {"mode", "dof", "re", "magnitude", "phase_deg", "position_m", "level", "role", "label"}
-    if not required <= set(shapes.columns):
-        raise UsageError(
-            f"{args.shapes}: columns: missing {', '.join(sorted(required - set(shapes.columns)))}; "
-            "expected a table from 'hydromount modal --shapes'"
-        )
+    shapes = _read_csv(
+        args.shapes,
+        ("mode", "dof", "re", "magnitude", "phase_deg", "position_m", "level", "role", "label"),
+        "a table from 'hydromount modal --shapes'",
+    )
     if set(shapes["dof"]) != set(network.dof_names):
         raise UsageError(
             f"{args.shapes}: dof: its DOFs ({', '.join(sorted(set(shapes['dof'])))}) are not those of "
@@ -156,7 +182,7 @@ def cmd_modeshape_figure(args) -> None:
         fig = mode_shape_figure(shapes, element_table(network), args.mode, args.title)
     except KeyError as exc:
         raise UsageError(f"{args.shapes}: {exc.args[0]}") from None
-    save_figure(fig, args.out)
+    _save(fig, args.out)
 
 
 def cmd_stiffness(args) -> None:
@@ -167,8 +193,9 @@ def cmd_stiffness(args) -> None:
     freq_hz = _frequencies(args)
     if load_mount(args.mount).type == "dynamic_stiffness_table":
         raise UsageError(f"{args.mount}: type: already a dynamic-stiffness table")
-    if any(not a > 0 for a in args.amplitude_pp_mm):
-        raise UsageError("--amplitude-pp-mm: must be positive")
+    _finite_positive("--amplitude-pp-mm", *args.amplitude_pp_mm)
+    if len(set(args.amplitude_pp_mm)) != len(args.amplitude_pp_mm):
+        raise UsageError("--amplitude-pp-mm: each amplitude may be given once")
     write_csv(stiffness_table(args.mount, freq_hz, args.amplitude_pp_mm), args.out)
 
 
@@ -193,8 +220,10 @@ def cmd_spectra(args) -> None:
     for mount in mounts.values():
         _lumped_network(args.vehicle, mount)
     _check_dofs(args.vehicle, mounts, "--force-dof", [args.force_dof])
-    if not (args.duration_s > 0 and args.sample_rate_hz > 0 and args.force_freq_hz > 0):
-        raise UsageError("--duration-s, --sample-rate-hz and --force-freq-hz must be positive")
+    _finite_positive("--duration-s", args.duration_s)
+    _finite_positive("--sample-rate-hz", args.sample_rate_hz)
+    _finite_positive("--force-freq-hz", args.force_freq_hz)
+    _finite_positive("--force-amplitude-n", args.force_amplitude_n)
     if args.force_freq_hz >= args.sample_rate_hz / 2:
         raise UsageError(
             f"--force-freq-hz {args.force_freq_hz:g} is above the Nyquist frequency {args.sample_rate_hz / 2:g}"
@@ -203,24 +232,48 @@ def cmd_spectra(args) -> None:
         raise UsageError(f"--window: one of {', '.join(WINDOWS)}")
     force = HarmonicForce(args.force_dof, args.force_amplitude_n, args.force_freq_hz)
     settings = SpectrumSettings(args.duration_s, args.sample_rate_hz, args.window)
+    try:
+        settings.times_s()
+    except ValueError as exc:
+        raise UsageError(f"--duration-s/--sample-rate-hz: {exc}") from None
     write_csv(displacement_spectra(args.vehicle, mounts, force, settings), args.out)
 
 
-def cmd_plot_frf(args) -> None:
-    from hydromount.plots import frf_figure, save_figure
+FRF_COLUMNS = ("response", "excitation", "mount", "quantity", "freq_hz", "mag_db")
+SPECTRA_COLUMNS = ("mount", "dof", "freq_hz", "mag_db")
 
-    save_figure(frf_figure(_read_csv(args.frf), args.title), args.out)
+
+def _numeric(table, path: str, columns: tuple[str, ...]) -> None:
+    import pandas as pd
+
+    for column in columns:
+        values = pd.to_numeric(table[column], errors="coerce")
+        if values.isna().any():
+            raise UsageError(f"{path}: {column}: not a number in row {int(values.isna().to_numpy().argmax()) + 2}")
+        table[column] = values
+
+
+def cmd_plot_frf(args) -> None:
+    from hydromount.plots import QUANTITY_AXIS, frf_figure
+
+    table = _read_csv(args.frf, FRF_COLUMNS, "a table from 'hydromount frf'")
+    _numeric(table, args.frf, ("freq_hz", "mag_db"))
+    unknown = sorted(set(table["quantity"]) - set(QUANTITY_AXIS))
+    if unknown:
+        raise UsageError(f"{args.frf}: quantity: unknown {unknown}; expected one of {', '.join(QUANTITY_AXIS)}")
+    _save(frf_figure(table, args.title), args.out)
 
 
 def cmd_plot_spectra(args) -> None:
-    from hydromount.plots import save_figure, spectra_figure
+    from hydromount.plots import spectra_figure
 
-    table = _read_csv(args.spectra)
+    table = _read_csv(args.spectra, SPECTRA_COLUMNS, "a table from 'hydromount spectra'")
+    _numeric(table, args.spectra, ("freq_hz", "mag_db"))
     try:
         fig = spectra_figure(table, args.dof or None, args.title)
     except KeyError as exc:
-        raise UsageError(f"{args.spectra}: {exc.args[0]}") from None
-    save_figure(fig, args.out)
+        raise UsageError(f"{args.spectra}: dof: {exc.args[0]}") from None
+    _save(fig, args.out)
 
 
 def cmd_replicate(args) -> None:
@@ -233,16 +286,17 @@ def cmd_replicate(args) -> None:
     for name, path in args.result:
         if name not in REQUIRED_COLUMNS:
             raise UsageError(f"--result {name}=...: unknown study; studies are: {', '.join(REQUIRED_COLUMNS)}")
-        table = _read_csv(path)
-        missing = [c for c in REQUIRED_COLUMNS[name] if c not in table.columns]
-        if missing:
-            raise UsageError(f"{path}: columns: missing {', '.join(missing)}; is this the {name} table?")
-        results[name] = table
+        results[name] = _read_csv(path, REQUIRED_COLUMNS[name], f"the {name} table")
     for study, (_, needs) in ROW_BUILDERS.items():
         if all(name in results for name in needs):
             paper_study(study, args.paper)  # the paper file must hold every study compared
     notes = read_yaml_mapping(args.notes) if args.notes else {}
-    write_csv(build_replication(paper_results(args.paper), results, notes), args.out)
+    try:
+        table = build_replication(paper_results(args.paper), results, notes)
+    except (KeyError, ValueError) as exc:
+        files = ", ".join(path for _, path in args.result)
+        raise UsageError(f"{files}: a claim cannot be read off these tables: {exc}") from None
+    write_csv(table, args.out)
 
 
 # ---- parser ---------------------------------------------------------------------------------------

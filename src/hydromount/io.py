@@ -20,6 +20,10 @@ def atomic_path(target: Path | str):
     os.close(fd)
     try:
         yield Path(tmp)
+        # mkstemp creates 0600 files; give the output the permissions a plain open() would.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, target)
     finally:
         if os.path.exists(tmp):
@@ -27,7 +31,7 @@ def atomic_path(target: Path | str):
 
 
 def write_csv(frame: pd.DataFrame, target: Path | str) -> None:
-    """Write ``frame`` as CSV (no index, full float precision) atomically."""
+    """Write ``frame`` as CSV (no index, 10 significant digits) atomically."""
     write_csvs({target: frame})
 
 

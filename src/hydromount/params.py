@@ -481,7 +481,8 @@ def read_stiffness_table(table_path: Path, amplitude_pp_m: float, referenced_fro
     mount file's ``table`` key."""
     if not table_path.is_file():
         raise ParameterErrors([ParameterError(referenced_from, "table", f"no such file: {table_path}")])
-    with table_path.open(newline="", encoding="utf-8") as handle:
+    # utf-8-sig: spreadsheet programs write a byte-order mark before the header.
+    with table_path.open(newline="", encoding="utf-8-sig") as handle:
         reader = csv.DictReader(handle)
         missing = [c for c in STIFFNESS_TABLE_COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
@@ -522,6 +523,8 @@ def read_stiffness_table(table_path: Path, amplitude_pp_m: float, referenced_fro
             ]
         )
     freqs = [f for f, _ in selected]
+    if freqs[0] <= 0:
+        raise ParameterErrors([ParameterError(table_path, "freq_hz", f"must be positive, got {freqs[0]:g}")])
     if any(b <= a for a, b in zip(freqs, freqs[1:], strict=False)):
         raise ParameterErrors([ParameterError(table_path, "freq_hz", f"repeated frequency at {amplitude_mm:g} mm")])
     return StiffnessTable(str(table_path), amplitude_pp_m, tuple(freqs), tuple(k for _, k in selected))

@@ -103,16 +103,11 @@ def claim_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
     for claim in paper["claims"]:
         value = claim_value(claim, table)
         if "threshold" in claim:
-            row = _row(
-                study,
-                claim["quantity"],
-                np.nan,
-                value,
-                claim["unit"],
-                np.nan,
-                f'claim: "{claim["text"]}"; held to >= {claim["threshold"]} {claim["unit"]} (our threshold)',
-            )
-            row["within_tolerance"] = bool(value >= claim["threshold"])
+            at_most = claim.get("direction", "at_least") == "at_most"
+            bound = f"{'<=' if at_most else '>='} {claim['threshold']} {claim['unit']}"
+            note = f'claim: "{claim["text"]}"; held to {bound} (our threshold)'
+            row = _row(study, claim["quantity"], np.nan, value, claim["unit"], np.nan, note)
+            row["within_tolerance"] = bool(value <= claim["threshold"] if at_most else value >= claim["threshold"])
         else:
             row = _row(
                 study, claim["quantity"], claim["paper"], value, claim["unit"], claim["tolerance"], f'"{claim["text"]}"'

@@ -5,7 +5,8 @@ spectrum is
 
     |X_k| = 2 |sum_n w_n x_n e^{-2 pi i k n / N}| / sum_n w_n    (k > 0),
 
-scaled so that a sinusoid of amplitude a that falls on a bin reads a (coherent-gain correction).
+scaled so that a sinusoid of amplitude a that falls on a bin reads a (coherent-gain correction;
+exactly for the rectangular and Hann windows, to 1e-3 for the end taper).
 The spectrum of a record that starts at rest also contains the start-up transient, i.e. the
 natural frequencies it excites; that is why the paper's spectra show resonances at all.
 """
@@ -14,15 +15,27 @@ from __future__ import annotations
 
 import numpy as np
 
-WINDOWS = ("rectangular", "hann")
+WINDOWS = ("end_taper", "rectangular", "hann")
+END_TAPER_FRACTION = 0.1
+"""Share of the record, at its end, over which the end taper falls from 1 to 0."""
 
 
 def window(name: str, n: int) -> np.ndarray:
+    """``end_taper``: 1, then a half cosine to 0 over the last 10 % of the record. A record that
+    starts at rest (x = 0) but is cut while the steady state is at x_p(T) != 0 has a step in its
+    periodic extension, whose 1/f leakage would swamp the spectrum above ~20 Hz; the taper removes
+    the cut and keeps the start-up transient, which lives at the beginning, untouched.
+    ``rectangular``: no window. ``hann``: periodic (DFT-even) Hann over the whole record."""
     if name == "rectangular":
         return np.ones(n)
     if name == "hann":
         # Periodic (DFT-even) Hann: a sinusoid on a bin then reads its exact amplitude.
         return 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / n)
+    if name == "end_taper":
+        w = np.ones(n)
+        m = max(1, int(END_TAPER_FRACTION * n))
+        w[n - m :] = 0.5 + 0.5 * np.cos(np.pi * np.arange(1, m + 1) / m)
+        return w
     raise ValueError(f"window must be one of {WINDOWS}, got {name!r}")
 
 

@@ -78,9 +78,8 @@ def exact_response(network: Network, force: HarmonicForce, t_s, initial_state=No
     zp0 = np.concatenate([at_start.displacement_m[0], at_start.velocity_m_per_s[0]])
     eigenvalues, vectors = np.linalg.eig(state_matrix(network))
     coefficients = np.linalg.solve(vectors, (z0 - zp0).astype(complex))
-    homogeneous = np.real(
-        (vectors[None, :, :] * (np.exp(np.outer(t_s, eigenvalues)) * coefficients)[:, None, :]).sum(axis=2)
-    )
+    # (n_time, 2n) @ (2n, 2n): no (n_time, 2n, 2n) intermediate, so long records fit in memory.
+    homogeneous = np.real((np.exp(np.outer(t_s, eigenvalues)) * coefficients) @ vectors.T)
     return TimeResponse(
         t_s,
         particular.displacement_m + homogeneous[:, :n],

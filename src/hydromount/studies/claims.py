@@ -5,7 +5,10 @@ band, and a ``kind``:
 
 * ``peak_frequency``: the frequency [Hz] of the largest ``mag_db`` of the curve in the band;
 * ``peak_reduction``: the level of ``reference_mount``'s curve at its own peak in the band minus
-  the level of ``mount``'s curve at that same frequency [dB] (positive: the mount reduces it).
+  the level of ``mount``'s curve at that same frequency [dB] (positive: the mount reduces it);
+* ``peak_change``: the absolute value of that difference [dB] ("is affected", either way);
+* ``level_difference_max`` / ``level_difference_mean``: the largest / mean |difference| between the
+  ``mount`` and ``reference_mount`` curves over the band [dB].
 """
 
 from __future__ import annotations
@@ -36,8 +39,20 @@ def claim_value(claim: dict, table: pd.DataFrame) -> float:
     kind = claim["kind"]
     if kind == "peak_frequency":
         return _peak(table, claim["select"], claim["band_hz"])[0]
-    if kind == "peak_reduction":
+    if kind in ("peak_reduction", "peak_change"):
         freq_hz, level = _peak(table, {**claim["select"], "mount": claim["reference_mount"]}, claim["band_hz"])
         other = _curve(table, {**claim["select"], "mount": claim["mount"]})
-        return level - float(np.interp(freq_hz, other["freq_hz"], other["mag_db"]))
+        reduction = level - float(np.interp(freq_hz, other["freq_hz"], other["mag_db"]))
+        return reduction if kind == "peak_reduction" else abs(reduction)
+    if kind in ("level_difference_max", "level_difference_mean"):
+        low, high = claim["band_hz"]
+        curves = [_curve(table, {**claim["select"], "mount": m}) for m in (claim["reference_mount"], claim["mount"])]
+        curves = [c[(c["freq_hz"] >= low) & (c["freq_hz"] <= high)] for c in curves]
+        if curves[0].empty or not np.array_equal(curves[0]["freq_hz"].to_numpy(), curves[1]["freq_hz"].to_numpy()):
+            raise ValueError(
+                f"curves {claim['reference_mount']!r} and {claim['mount']!r} need the same frequencies "
+                f"in {claim['band_hz']} Hz"
+            )
+        difference = np.abs(curves[0]["mag_db"].to_numpy() - curves[1]["mag_db"].to_numpy())
+        return float(difference.max() if kind == "level_difference_max" else difference.mean())
     raise ValueError(f"unknown claim kind {kind!r}")

@@ -25,6 +25,8 @@ DISPLACEMENT_DB_REFERENCE_M = 1e-3
 
 def frequency_grid(freq_min_hz: float, freq_max_hz: float, freq_step_hz: float) -> np.ndarray:
     """freq_min, freq_min + step, ..., freq_max (inclusive when it falls on the grid) [Hz]."""
+    if not all(np.isfinite([freq_min_hz, freq_max_hz, freq_step_hz])):
+        raise ValueError(f"need finite values, got {freq_min_hz}, {freq_max_hz}, {freq_step_hz}")
     if not 0 < freq_min_hz < freq_max_hz or freq_step_hz <= 0:
         raise ValueError(f"need 0 < freq_min < freq_max and step > 0, got {freq_min_hz}, {freq_max_hz}, {freq_step_hz}")
     count = int(np.floor((freq_max_hz - freq_min_hz) / freq_step_hz + 1e-9)) + 1
@@ -70,12 +72,18 @@ class SpectrumSettings:
     The force starts at t = 0 with the vehicle at rest; the record [0, duration_s) is sampled at
     sample_rate_hz and transformed whole (the start-up transient included) with ``window``."""
 
+    MAX_SAMPLES = 10_000_000
+
     duration_s: float = 20.0
     sample_rate_hz: float = 200.0
-    window: str = "rectangular"
+    window: str = "end_taper"
 
     def times_s(self) -> np.ndarray:
+        if not (np.isfinite(self.duration_s) and np.isfinite(self.sample_rate_hz)):
+            raise ValueError("duration and sample rate must be finite")
         count = int(round(self.duration_s * self.sample_rate_hz))
+        if not 2 <= count <= self.MAX_SAMPLES:
+            raise ValueError(f"the record has {count} samples; it needs 2 to {self.MAX_SAMPLES:.0e}")
         return np.arange(count) / self.sample_rate_hz
 
 
