@@ -189,6 +189,9 @@ def spectra_figure(
             ax.plot(rows["freq_hz"], rows["mag_db"], **style)
         ax.set_title(dof.replace("_", " "))
         ax.set_ylabel("dB re 1 mm")
+        # Show 120 dB below the panel's maximum: further down is the numerical floor.
+        top = table.loc[(table["dof"] == dof) & (table["freq_hz"] <= freq_max_hz), "mag_db"].max()
+        ax.set_ylim(top - 120.0, top + 10.0)
         ax.grid(True, color="0.9", lw=0.5)
     for ax in axes.flat[len(dofs) :]:
         ax.set_visible(False)
