@@ -1,21 +1,23 @@
 # Hydraulic mount D, non-linear fluid model (Eqs. 1-6, Fig. 5). The paper gives none of these
-# numbers (they are in its refs. [5, 6]); each is derived in paper_notes.md (A11) from mount D's
-# effective values at X = 2 mm p-p through Table 5, or from a stated physical estimate.
+# numbers (they are in its refs. [5, 6]). The fixed ones are physical estimates; the five marked
+# "calibrated" were set by tools/calibrate_fluid_mount.py so that the quasi-linear estimate from
+# this model's virtual measurement at X = 2 mm p-p gives back the paper's mount D (k_r = 379 N/mm,
+# b_r = 142 N-s/m, k_1 = 344 N/mm, b_ie = 2300 N-s/m, m_ie = 37.6 kg). paper_notes.md, A11.
 type: fluid
 name: Hydraulic mount D, fluid model
 source: built for this replication, paper_notes.md A11
 decoupler: free
-k_r: 369 N/mm                                     # 379 N/mm less the bottom chamber's k_1 k_2/(k_1 + k_2)
-b_r: 142 N-s/m
+k_r: 375.7 N/mm                                   # calibrated (start: 379 N/mm)
+b_r: 191.6 N-s/m                                  # calibrated (start: 142 N-s/m)
 m_r: 0.3 kg                                       # rubber mass; F_T of Eq. (6) excludes it
-piston_area: 30 cm^2                              # A_r
-top_compliance: 2.616e-11 m^5/N                   # C_1 = A_r^2 / k_1, k_1 = 344 N/mm
+piston_area: 30 cm^2                              # A_r, effective piston area
+top_compliance: 1.316e-11 m^5/N                   # C_1, calibrated (start: A_r^2 / 344 N/mm)
 vacuum_pressure: -60 kPa                          # p_v: below it the top chamber softens
 vacuum_compliance_ratio: 4
 bottom_compliance: 9.0e-10 m^5/N                  # C_2 = A_r^2 / k_2, k_2 = 10 N/mm (C_2 >> C_1)
-track_inertance: 4.178e6 kg/m^4                   # I_i = m_ie / A_r^2, m_ie = 37.6 kg
-track_resistance: 8.4e6 Pa*s/m^3                  # R_i0: laminar, 8 mm x 0.21 m track, 4 mPa s fluid
-track_turbulent_resistance: 6.5e11 Pa*s^2/m^6     # R_i1: b_ie = 2300 N-s/m at X = 2 mm p-p near 15 Hz
+track_inertance: 4.46e6 kg/m^4                    # I_i, calibrated (start: 37.6 kg / A_r^2); 6 mm x 0.12 m
+track_resistance: 3.3e7 Pa*s/m^3                  # R_i0: laminar (6 mm x 0.12 m, 4 mPa s) with unsteady friction
+track_turbulent_resistance: 1.013e12 Pa*s^2/m^6   # R_i1, calibrated; a loss coefficient K = 1.5
 decoupler_inertance: 1575 kg/m^4                  # I_d = rho h / A_d, 3 mm plate clearance column
 decoupler_resistance: 5.56e6 Pa*s/m^3             # R_d0: b_de = A_r^2 R_d0 = 50 N-s/m << b_ie
 decoupler_turbulent_resistance: 1.3e8 Pa*s^2/m^6  # R_d1 = rho K / (2 A_d^2), K = 1

@@ -2,9 +2,10 @@
 
 The piston is driven with x(t) = X_a sin(2 pi f t), where X_a = X_pp / 2 is the amplitude and X_pp
 the peak-to-peak displacement (the paper's Fig. 8 quotes X_pp; paper_notes.md, A7). The model
-starts at rest and is integrated one period at a time until it is periodic: the state at the end
-of a period differs from the state one period earlier by less than ``tolerance`` (relative to the
-state's own scale) twice in a row, in the same mode. Periodicity is detected, never assumed.
+starts at rest (or from a given state) and is integrated one period at a time until its state at
+the period boundaries repeats: after m periods (m = 1 normally; m > 1 is a subharmonic response,
+where the decoupler does not visit the same stops every period), to ``tolerance`` of each state's
+scale, for two boundaries in a row and in the same mode. Periodicity is detected, never assumed.
 
 The dynamic stiffness is the first harmonic of the transmitted force over that of the
 displacement, K*(f, X) = F_T1 / X_1, with |K*| and the loss angle arg K* [deg].
@@ -25,12 +26,12 @@ class NotPeriodicError(RuntimeError):
 
 @dataclass(frozen=True)
 class RigResult:
-    """One steady period on the rig."""
+    """One repetition (m periods) of the steady state on the rig."""
 
     freq_hz: float
     amplitude_pp_m: float
     t_s: np.ndarray
-    """Times of the samples in the last period, starting at a whole number of periods [s]."""
+    """Sample times, starting at a whole number of periods [s]."""
     displacement_m: np.ndarray
     velocity_m_per_s: np.ndarray
     transmitted_force_N: np.ndarray
@@ -43,6 +44,8 @@ class RigResult:
     input_work_J: float
     dissipated_J: float
     impact_loss_J: float
+    final_state: np.ndarray
+    final_mode: str
 
     @property
     def dynamic_stiffness(self) -> complex:
@@ -53,7 +56,7 @@ class RigResult:
 
     @property
     def energy_balance_error(self) -> float:
-        """(input work - dissipation - impact losses) / input work over the steady period [-]."""
+        """(input work - dissipation - impact losses) / input work over the record [-]."""
         return (self.input_work_J - self.dissipated_J - self.impact_loss_J) / self.input_work_J
 
 
@@ -61,18 +64,20 @@ def run_rig(
     model: ClearanceModel,
     freq_hz: float,
     amplitude_pp_m: float,
-    samples_per_period: int = 512,
-    tolerance: float = 1e-7,
+    samples_per_period: int = 256,
+    tolerance: float = 1e-5,
     max_periods: int = 300,
-    rtol: float = 1e-9,
+    rtol: float = 1e-7,
     method: str = "Radau",
     max_subharmonic: int = 8,
+    initial: tuple[np.ndarray, str] | None = None,
 ) -> RigResult:
     """Drive ``model`` to its periodic steady state and return one repetition of it.
 
-    The steady state may repeat only after m > 1 forcing periods (a subharmonic response: the
-    decoupler need not visit the same stops every period); m is found, up to ``max_subharmonic``,
-    and the record spans m periods."""
+    ``initial`` (a state at a period boundary and its mode, e.g. the ``final_state`` of the same
+    mount at a neighbouring frequency) shortens the transient; the default is rest. The defaults
+    (rtol 1e-7, periodicity to 1e-5 of each state's scale) are checked by a convergence test that
+    tightens both tenfold."""
     omega = 2 * np.pi * freq_hz
     amplitude = 0.5 * amplitude_pp_m
     period = 1.0 / freq_hz
@@ -85,6 +90,9 @@ def run_rig(
     # The quadrature states W, D grow without bound; they are not part of the periodic state.
     periodic = np.array([not name.endswith("_J") for name in model.state_names])
     y, mode = model.initial_state()
+    if initial is not None:
+        y, mode = np.array(initial[0], dtype=float), initial[1]
+        y[~periodic] = 0.0
     history = [(y[periodic] / scale[periodic], mode)]
     for k in range(max_periods):
         y, mode, _ = simulate(
@@ -120,7 +128,7 @@ def _record(model, piston, freq_hz, amplitude_pp_m, periods, repeat, y, mode, sa
     period = 1.0 / freq_hz
     t0 = periods * period
     t_eval = t0 + repeat * period * np.arange(samples * repeat) / (samples * repeat)
-    y_end, _, trajectory = simulate(
+    y_end, final_mode, trajectory = simulate(
         model, piston, (t0, t0 + repeat * period), y, mode, t_eval=t_eval, rtol=rtol, atol=atol, method=method
     )
     t_s, states, modes = trajectory.arrays()
@@ -143,4 +151,6 @@ def _record(model, piston, freq_hz, amplitude_pp_m, periods, repeat, y, mode, sa
         input_work_J=float(y_end[work_index] - y[work_index]),
         dissipated_J=float(y_end[dissipated_index] - y[dissipated_index]),
         impact_loss_J=float(trajectory.impact_loss_J),
+        final_state=y_end,
+        final_mode=final_mode,
     )

@@ -1,0 +1,115 @@
+"""Studies of the non-linear mounts on the virtual test rig: waveforms (Fig. 7), dynamic stiffness
+spectra (Fig. 8) and quasi-linear parameters estimated from them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hydromount.analysis.estimation import PARAMETERS, fit_quasi_linear
+from hydromount.analysis.hybrid import FREE
+from hydromount.analysis.rig import RigResult, run_rig
+from hydromount.mounts.approximate import ApproximateMountModel, effective_parameters
+from hydromount.mounts.fluid import FluidMountModel
+from hydromount.params import ApproximateMountSpec, FluidMountSpec
+
+
+def nominal_track_flow(fluid: FluidMountSpec, amplitude_pp_m: float) -> float:
+    """The inertia-track flow amplitude [m^3/s] at which the approximate model evaluates R_i(q):
+    A_r X_a w_i, the flow if the track followed the piston at its coupled resonance
+    w_i = sqrt((k_1 + k_2) / m_ie) (paper_notes.md, A13)."""
+    p = effective_parameters(fluid)
+    omega_i = np.sqrt((p.k_1 + p.k_2) / p.m_ie)
+    return fluid.piston_area * 0.5 * amplitude_pp_m * omega_i
+
+
+def rig_model(spec, amplitude_pp_m: float):
+    """The clearance model of a fluid or approximate mount spec at a nominal amplitude [m p-p]."""
+    if isinstance(spec, FluidMountSpec):
+        return FluidMountModel(spec)
+    if isinstance(spec, ApproximateMountSpec):
+        parameters = effective_parameters(spec.fluid, nominal_track_flow(spec.fluid, amplitude_pp_m))
+        if spec.b_de_scale != 1.0:
+            parameters = type(parameters)(**{**parameters.__dict__, "b_de": parameters.b_de * spec.b_de_scale})
+        return ApproximateMountModel(parameters)
+    raise TypeError(f"mount type {spec.type!r} has no rig model; use a fluid or approximate mount")
+
+
+def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str) -> pd.DataFrame:
+    """K*(f, X) on the rig. Each amplitude is swept up in frequency, each point starting from the
+    previous point's steady state (continuation: shorter transients, same answer)."""
+    rows = []
+    for amplitude in amplitudes_pp_m:
+        model = rig_model(spec, amplitude)
+        previous = None
+        for freq in freq_hz:
+            result = run_rig(model, float(freq), float(amplitude), initial=previous)
+            previous = (result.final_state, result.final_mode)
+            rows.append(_stiffness_row(label, result))
+    return pd.DataFrame(rows)
+
+
+def _stiffness_row(label: str, result: RigResult) -> dict:
+    k = result.dynamic_stiffness
+    return {
+        "model": label,
+        "amplitude_pp_mm": result.amplitude_pp_m * 1e3,
+        "freq_hz": result.freq_hz,
+        "re_N_per_m": k.real,
+        "im_N_per_m": k.imag,
+        "magnitude_N_per_m": abs(k),
+        "loss_angle_deg": float(np.degrees(np.angle(k))),
+        "periods_to_steady_state": result.periods_to_steady_state,
+        "repeat_periods": result.repeat_periods,
+        "switches_per_period": result.switches_per_period,
+        "energy_balance_error": result.energy_balance_error,
+        "decoupler_open_fraction": float(np.mean(result.modes == FREE)),
+    }
+
+
+def waveform_table(spec, freq_hz: float, amplitude_pp_m: float, label: str) -> pd.DataFrame:
+    """One steady period of the internal waveforms, tidy: model, t_s, phase (0-1), quantity, unit,
+    value, decoupler (free/upper/lower). Fluid: p1, p2 [kPa]; approximate: F1, F2 [N]; both: x [mm],
+    F_T [N]."""
+    model = rig_model(spec, amplitude_pp_m)
+    result = run_rig(model, freq_hz, amplitude_pp_m, samples_per_period=512)
+    t = result.t_s - result.t_s[0]
+    series = {("x", "mm"): result.displacement_m * 1e3, ("F_T", "N"): result.transmitted_force_N}
+    if isinstance(model, FluidMountModel):
+        series[("p1", "kPa")] = result.states[:, 0] / 1e3
+        series[("p2", "kPa")] = result.states[:, 1] / 1e3
+    else:
+        forces = np.array(
+            [model.elastic_forces(y, x) for y, x in zip(result.states, result.displacement_m, strict=True)]
+        )
+        series[("F1", "N")] = forces[:, 0]
+        series[("F2", "N")] = forces[:, 1]
+    frames = [
+        pd.DataFrame(
+            {
+                "model": label,
+                "t_s": t,
+                "phase": t * freq_hz,
+                "quantity": name,
+                "unit": unit,
+                "value": values,
+                "decoupler": result.modes,
+            }
+        )
+        for (name, unit), values in series.items()
+    ]
+    return pd.concat(frames, ignore_index=True)
+
+
+def estimate_table(stiffness: pd.DataFrame, freq_min_hz: float = 0.0, freq_max_hz: float = np.inf) -> pd.DataFrame:
+    """Quasi-linear parameters fitted per (model, amplitude) of a dynamic-stiffness table."""
+    rows = []
+    group_keys = [c for c in ("model", "amplitude_pp_mm") if c in stiffness.columns]
+    for keys, group in stiffness.groupby(group_keys, sort=False):
+        band = group[(group["freq_hz"] >= freq_min_hz) & (group["freq_hz"] <= freq_max_hz)].sort_values("freq_hz")
+        fit = fit_quasi_linear(band["freq_hz"], band["re_N_per_m"] + 1j * band["im_N_per_m"])
+        key_values = dict(zip(group_keys, keys if isinstance(keys, tuple) else (keys,), strict=True))
+        rows.append(
+            {**key_values, **{p: getattr(fit, p) for p in PARAMETERS}, "rms_relative_misfit": fit.rms_relative_misfit}
+        )
+    return pd.DataFrame(rows)

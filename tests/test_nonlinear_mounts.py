@@ -1,0 +1,127 @@
+"""The non-linear mount models on the virtual test rig: limits, invariants and convergence."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import PARAMS
+
+from hydromount.analysis.hybrid import STOPS, SwitchingError, simulate
+from hydromount.analysis.rig import run_rig
+from hydromount.mounts.approximate import effective_parameters
+from hydromount.mounts.fluid import FluidMountModel
+from hydromount.params import load_mount
+
+FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
+APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+
+
+@pytest.fixture(scope="module")
+def fluid():
+    return load_mount(FLUID_FILE)
+
+
+def _linear_stiffness(freq_hz, k_r, b_r, k_1, k_2, b_ie, m_ie):
+    """K* of the coupled mount with constant parameters, blocked base (from Eqs. 2-6 / 10a)."""
+    omega = 2 * np.pi * np.asarray(freq_hz)
+    return k_r + 1j * omega * b_r + k_1 - k_1**2 / (k_1 + k_2 + 1j * omega * b_ie - omega**2 * m_ie)
+
+
+def test_the_approximate_model_takes_its_parameters_from_the_fluid_model(fluid):
+    """Table 5 is applied in code; the approximate model's file holds no effective values."""
+    spec = load_mount(APPROXIMATE_FILE)
+    assert spec.fluid == fluid
+    p = effective_parameters(fluid)
+    area_sq = fluid.piston_area**2
+    assert p.m_ie == pytest.approx(area_sq * fluid.track_inertance)
+    assert p.k_1 == pytest.approx(area_sq / fluid.top_compliance)
+    assert p.l_ge == pytest.approx(fluid.decoupler_gap * fluid.decoupler_area / fluid.piston_area)
+    # the text: C2 >> C1 (k1 >> k2), R_i >> R_d (b_ie >> b_de), m_ie >> m_de
+    assert p.k_1 > 10 * p.k_2 and p.b_ie > p.b_de and p.m_ie > 100 * p.m_de
+
+
+@pytest.mark.parametrize("freq_hz", [3.0, 15.0, 40.0])
+def test_fixed_decoupler_at_tiny_amplitude_is_the_linear_mount(fluid, freq_hz):
+    """No vacuum stage, no turbulent loss, no decoupler: K* equals the linearised analytic K*."""
+    model = FluidMountModel(fluid.model_copy(update={"decoupler": "fixed"}))
+    result = run_rig(model, freq_hz, 1e-10, rtol=1e-9, tolerance=1e-8)
+    p = effective_parameters(fluid)
+    expected = _linear_stiffness(freq_hz, p.k_r, p.b_r, p.k_1, p.k_2, p.b_ie, p.m_ie)
+    assert abs(result.dynamic_stiffness - expected) / abs(expected) < 1e-4
+    assert result.switches_per_period == 0
+
+
+@pytest.mark.parametrize("freq_hz", [5.0, 20.0])
+def test_approximate_model_tends_to_the_quasi_linear_model_as_b_de_grows(freq_hz):
+    """The text: the quasi-linear model is the limit b_de -> infinity (m_de then rides on m_ie)."""
+    spec = load_mount(APPROXIMATE_FILE)
+    errors = []
+    for scale in (1e2, 1e4, 1e6):
+        from hydromount.studies.nonlinear_mounts import rig_model
+
+        model = rig_model(spec.model_copy(update={"b_de_scale": scale}), 2e-3)
+        p = model.p
+        expected = _linear_stiffness(freq_hz, p.k_r, p.b_r, p.k_1, p.k_2, p.b_ie, p.m_ie + p.m_de)
+        result = run_rig(model, freq_hz, 2e-3)
+        errors.append(abs(result.dynamic_stiffness - expected) / abs(expected))
+    assert errors[2] < 1e-3
+    assert errors[0] > errors[1] > errors[2]  # the error falls like 1 / b_de
+
+
+@pytest.mark.parametrize("which", ["fluid", "approximate"])
+def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(fluid, which):
+    """Input work = dissipation + impact losses to 1e-3, at 5 Hz, 1 mm p-p (the decoupler switches);
+    while the decoupler sits at a stop, the contact force presses it into the stop."""
+    from hydromount.studies.nonlinear_mounts import rig_model
+
+    spec = fluid if which == "fluid" else load_mount(APPROXIMATE_FILE)
+    model = rig_model(spec, 1e-3)
+    result = run_rig(model, 5.0, 1e-3)
+    assert result.switches_per_period >= 2
+    assert abs(result.energy_balance_error) < 1e-3
+    force_scale = np.abs(result.transmitted_force_N).max()
+    for t, y, mode, x, v in zip(
+        result.t_s, result.states, result.modes, result.displacement_m, result.velocity_m_per_s, strict=True
+    ):
+        if mode in STOPS:
+            assert model.pressing_force(t, y, mode, x, v) >= -1e-6 * force_scale
+
+
+@pytest.mark.parametrize("which", ["fluid", "approximate"])
+def test_dynamic_stiffness_is_converged(fluid, which):
+    """Tightening the integration tolerance and the periodicity tolerance tenfold changes |K*| and
+    the loss angle by less than 0.1 % (of |K*|) at switching points."""
+    from hydromount.studies.nonlinear_mounts import rig_model
+
+    spec = fluid if which == "fluid" else load_mount(APPROXIMATE_FILE)
+    for freq_hz, amplitude in ((5.0, 1e-3), (15.0, 3e-3)):
+        model = rig_model(spec, amplitude)
+        default = run_rig(model, freq_hz, amplitude).dynamic_stiffness
+        tight = run_rig(model, freq_hz, amplitude, rtol=1e-8, tolerance=1e-6).dynamic_stiffness
+        assert abs(default - tight) / abs(tight) < 1e-3
+
+
+def test_switch_count_bound_gives_a_clear_error(fluid):
+    model = FluidMountModel(fluid)
+    omega, amplitude = 2 * np.pi * 5.0, 1e-3
+
+    def piston(t):
+        return amplitude * np.sin(omega * t), amplitude * omega * np.cos(omega * t)
+
+    y, mode = model.initial_state()
+    with pytest.raises(SwitchingError, match="more than 3 decoupler switches"):
+        simulate(
+            model, piston, (0.0, 2.0), y, mode, atol=1e-7 * model.state_scale(amplitude), rtol=1e-7, max_switches=3
+        )
+
+
+def test_decoupled_at_small_amplitude_coupled_at_large(fluid):
+    """The text: "soft" (decoupled) at small amplitudes, coupled at large ones; switching within
+    0.3-3 mm p-p. At 10 Hz: 0.3 mm never closes the decoupler, 3 mm keeps it closed most of the time
+    and the mount is far stiffer and more damped."""
+    model = FluidMountModel(fluid)
+    small, large = run_rig(model, 10.0, 0.3e-3), run_rig(model, 10.0, 3e-3)
+    assert small.switches_per_period == 0 and np.all(small.modes == "free")
+    assert large.switches_per_period > 0 and np.mean(large.modes != "free") > 0.5
+    assert abs(large.dynamic_stiffness) > 1.2 * abs(small.dynamic_stiffness)
+    assert np.angle(large.dynamic_stiffness) > 5 * np.angle(small.dynamic_stiffness)
