@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 
-.PHONY: all test install lint lock clean
+.PHONY: all test install lint lock clean bench
 
 all: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES)
@@ -23,6 +23,10 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --no-deps -r requirements.lock
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $@
+
+# Cost per steady-state point of the non-linear mount rig, as ratios to a linear reference.
+bench: $(STAMP)
+	$(BIN)/python tools/benchmark_rig.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests

@@ -37,6 +37,12 @@ rule all:
         "results/rubber_damping_inference.csv",
         "figures/fig2_engine_bounce_mode.png",
         "figures/fig3_coupled_modes.png",
+        "results/fig7_waveforms.csv",
+        "figures/fig7_waveforms.png",
+        "results/fig8_dynamic_stiffness.csv",
+        "figures/fig8_dynamic_stiffness.png",
+        "figures/fig8_model_difference.png",
+        "results/quasi_linear_estimates.csv",
         "results/mount_D_dynamic_stiffness.csv",
         "results/fig4_accelerance.csv",
         "figures/fig4_accelerance.png",
@@ -169,23 +175,139 @@ rule fig3_coupled_modes:
         " --title '{params.title}' --out {output} 2> {log}"
 
 
-rule mount_D_dynamic_stiffness:
+def amplitude_label(amplitude_pp_mm):
+    """File-name form of an amplitude: 2.0 -> "2", 0.3 -> "0.3"."""
+    return f"{float(amplitude_pp_mm):g}"
+
+
+FIG8_AMPLITUDES = [amplitude_label(a) for a in config["fig8"]["amplitudes_pp_mm"]]
+DIRECT_INVERSION_AMPLITUDE = amplitude_label(config["direct_inversion_amplitude_pp_mm"])
+RIG_MOUNTS = {"fluid": config["mounts"]["fluid"], "approximate": config["mounts"]["approximate"]}
+
+
+rule fig8_sweep:
     input:
-        mount=QUASI_LINEAR,
+        mount=lambda wildcards: RIG_MOUNTS[wildcards.model],
+        fluid=config["mounts"]["fluid"],
     output:
-        report("results/mount_D_dynamic_stiffness.csv", caption="report/mount_D_stiffness.rst", category="Tables"),
+        "results/fig8/{model}_{amplitude}mm.csv",
+    wildcard_constraints:
+        model="fluid|approximate",
     params:
         hydromount=HYDROMOUNT,
+        grid=lambda wildcards: "--freq-min-hz {freq_min_hz} --freq-max-hz {freq_max_hz} --freq-step-hz {freq_step_hz}".format(
+            **config["fig8"]
+        ),
     log:
-        "logs/mount_D_dynamic_stiffness.log",
+        "logs/fig8_sweep_{model}_{amplitude}mm.log",
     benchmark:
-        "benchmarks/mount_D_dynamic_stiffness.tsv"
+        "benchmarks/fig8_sweep_{model}_{amplitude}mm.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
-        # The table spans 0.5-60 Hz so that the 1-50 Hz FRFs interpolate, never extrapolate.
-        "{params.hydromount} stiffness --mount {input.mount} --freq-min-hz 0.5 --freq-max-hz 60"
-        " --freq-step-hz 0.25 --amplitude-pp-mm 2 --out {output} 2> {log}"
+        "{params.hydromount} stiffness --mount {input.mount} --label {wildcards.model}"
+        " --amplitude-pp-mm {wildcards.amplitude} {params.grid} --out {output} 2> {log}"
+
+
+rule fig8_dynamic_stiffness:
+    input:
+        expand("results/fig8/{model}_{amplitude}mm.csv", model=["fluid", "approximate"], amplitude=FIG8_AMPLITUDES),
+    output:
+        report("results/fig8_dynamic_stiffness.csv", caption="report/fig8_data.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/fig8_dynamic_stiffness.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} concat --out {output} {input} 2> {log}"
+
+
+rule fig8_figures:
+    input:
+        "results/fig8_dynamic_stiffness.csv",
+    output:
+        stiffness=report("figures/fig8_dynamic_stiffness.png", caption="report/fig8.rst", category="Figures"),
+        difference=report("figures/fig8_model_difference.png", caption="report/fig8_difference.rst",
+                          category="Figures"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/fig8_figures.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "({params.hydromount} plot-stiffness --stiffness {input} --title 'Fig. 8: dynamic stiffness of mount D'"
+        " --out {output.stiffness} && {params.hydromount} plot-stiffness --stiffness {input}"
+        " --difference approximate fluid --title 'Approximate minus fluid model' --out {output.difference}) 2> {log}"
+
+
+rule quasi_linear_estimates:
+    input:
+        "results/fig8_dynamic_stiffness.csv",
+    output:
+        report("results/quasi_linear_estimates.csv", caption="report/estimates.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/quasi_linear_estimates.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} estimate --stiffness {input} --out {output} 2> {log}"
+
+
+rule fig7_waveforms:
+    input:
+        fluid=config["mounts"]["fluid"],
+        approximate=config["mounts"]["approximate"],
+    output:
+        table=report("results/fig7_waveforms.csv", caption="report/fig7_data.rst", category="Tables"),
+        fluid=temp("results/fig7_waveforms_fluid.csv"),
+        approximate=temp("results/fig7_waveforms_approximate.csv"),
+    params:
+        hydromount=HYDROMOUNT,
+        point=lambda wildcards: "--freq-hz {freq_hz} --amplitude-pp-mm {amplitude_pp_mm}".format(**config["fig7"]),
+    log:
+        "logs/fig7_waveforms.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "({params.hydromount} waveform --mount {input.fluid} --label fluid {params.point} --out {output.fluid}"
+        " && {params.hydromount} waveform --mount {input.approximate} --label approximate {params.point}"
+        " --out {output.approximate}"
+        " && {params.hydromount} concat --out {output.table} {output.fluid} {output.approximate}) 2> {log}"
+
+
+rule fig7_figure:
+    input:
+        "results/fig7_waveforms.csv",
+    output:
+        report("figures/fig7_waveforms.png", caption="report/fig7.rst", category="Figures"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/fig7_figure.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} plot-waveforms --waveforms {input} --title 'Fig. 7: 5 Hz, X = 1 mm (p-p)'"
+        " --out {output} 2> {log}"
+
+
+rule mount_D_dynamic_stiffness:
+    input:
+        f"results/fig8/fluid_{DIRECT_INVERSION_AMPLITUDE}mm.csv",
+    output:
+        report("results/mount_D_dynamic_stiffness.csv", caption="report/mount_D_stiffness.rst", category="Tables"),
+    log:
+        "logs/mount_D_dynamic_stiffness.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        # The fluid model's virtual measurement is the direct-inversion table of Fig. 4.
+        "cp {input} {output} 2> {log}"
 
 
 rule fig4_accelerance:
@@ -285,6 +407,9 @@ rule replication:
         table4="results/table4_modes_quasilinear.csv",
         fig4="results/fig4_accelerance.csv",
         fig9="results/fig9_displacement_spectra.csv",
+        fig7="results/fig7_waveforms.csv",
+        fig8="results/fig8_dynamic_stiffness.csv",
+        estimates="results/quasi_linear_estimates.csv",
     output:
         report("results/replication.csv", caption="report/replication.rst", category="Replication"),
     params:
@@ -299,4 +424,6 @@ rule replication:
         "{params.hydromount} replicate --paper {input.paper} --result table1_models={input.table1}"
         " --result table3_modes_rubber={input.table3} --result table4_modes_quasilinear={input.table4}"
         " --result fig4_accelerance={input.fig4} --result fig9_displacement_spectra={input.fig9}"
+        " --result fig7_waveforms={input.fig7} --result fig8_dynamic_stiffness={input.fig8}"
+        " --result quasi_linear_estimates={input.estimates}"
         " --notes {input.notes} --out {output} 2> {log}"

@@ -9,10 +9,29 @@ properties:
       rubber: {type: string}
       quasi_linear: {type: string}
       direct_inversion: {type: string}
-    required: [rubber, quasi_linear, direct_inversion]
+      fluid: {type: string}
+      approximate: {type: string}
+    required: [rubber, quasi_linear, direct_inversion, fluid, approximate]
     additionalProperties: false
   paper_results: {type: string, description: the paper's printed results}
   replication_notes: {type: string, description: our explanations of differences}
+  direct_inversion_amplitude_pp_mm: {type: number, exclusiveMinimum: 0}
+  fig7:
+    type: object
+    properties:
+      freq_hz: {type: number, exclusiveMinimum: 0}
+      amplitude_pp_mm: {type: number, exclusiveMinimum: 0}
+    required: [freq_hz, amplitude_pp_mm]
+    additionalProperties: false
+  fig8:
+    type: object
+    properties:
+      amplitudes_pp_mm: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+      freq_min_hz: {type: number, exclusiveMinimum: 0}
+      freq_max_hz: {type: number, exclusiveMinimum: 0}
+      freq_step_hz: {type: number, exclusiveMinimum: 0}
+    required: [amplitudes_pp_mm, freq_min_hz, freq_max_hz, freq_step_hz]
+    additionalProperties: false
   fig4:
     type: object
     properties:
@@ -31,5 +50,5 @@ properties:
       window: {enum: [end_taper, rectangular, hann]}
     required: [force_amplitude_n, force_freq_hz, duration_s, sample_rate_hz, window]
     additionalProperties: false
-required: [vehicle, mounts, paper_results, replication_notes, fig4, fig9]
+required: [vehicle, mounts, paper_results, replication_notes, direct_inversion_amplitude_pp_mm, fig4, fig7, fig8, fig9]
 additionalProperties: false

@@ -3,11 +3,24 @@ vehicle: params/vehicle_half.yaml
 mounts:
   rubber: params/mount_rubber.yaml
   quasi_linear: params/mount_quasilinear_D.yaml
-  # Mount D by its dynamic-stiffness table (direct inversion); the table itself is built by the
-  # rule mount_D_dynamic_stiffness from the quasi-linear mount (paper_notes.md, A8).
+  # Mount D by its dynamic-stiffness table (direct inversion); the table is the fluid model's
+  # virtual measurement at direct_inversion_amplitude_pp_mm (rule mount_D_dynamic_stiffness).
   direct_inversion: params/mount_D_direct_inversion.yaml
+  fluid: params/mount_D_fluid.yaml
+  approximate: params/mount_D_approximate.yaml
+direct_inversion_amplitude_pp_mm: 2.0
 paper_results: data/paper_results.yaml
 replication_notes: data/replication_notes.yaml
+# Fig. 7: rig waveforms of both non-linear models.
+fig7:
+  freq_hz: 5.0
+  amplitude_pp_mm: 1.0
+# Fig. 8: rig dynamic stiffness of both non-linear models over amplitudes (p-p) and frequencies.
+fig8:
+  amplitudes_pp_mm: [0.3, 0.5, 1.0, 2.0, 3.0]
+  freq_min_hz: 1.0
+  freq_max_hz: 50.0
+  freq_step_hz: 1.0
 # Fig. 4: accelerance FRFs over a frequency grid [Hz].
 fig4:
   freq_min_hz: 1.0

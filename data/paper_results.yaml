@@ -159,3 +159,102 @@ fig9_displacement_spectra:
       band_hz: [13.0, 17.0]
       threshold: 3
       unit: dB
+fig7_waveforms:
+  source: Fig. 7 and the text about it (5 Hz, X = 1 mm p-p)
+  claims:
+    - quantity: "Fig. 7(a) fluid model: p1 peak while the decoupler is closed / while open"
+      text: "the spikes in p1(t) correspond to the time instants when the decoupler is closed"
+      kind: closed_open_peak_ratio
+      select: {model: fluid, quantity: p1}
+      threshold: 3
+      unit: "-"
+    - quantity: "Fig. 7(b) approximate model: F1 peak while coupled / while decoupled"
+      text: "the spikes in F1(t) correspond to the time instants when m_ie is coupled with m_de"
+      kind: closed_open_peak_ratio
+      select: {model: approximate, quantity: F1}
+      threshold: 3
+      unit: "-"
+    - quantity: "Fig. 7(a) fluid model: spread of p1 while the decoupler is open / p1 peak"
+      text: "the flat regions in p1(t) are associated with the decoupler open"
+      kind: open_spread_fraction
+      select: {model: fluid, quantity: p1}
+      threshold: 0.15
+      direction: at_most
+      unit: "-"
+    - quantity: "Fig. 7(b) approximate model: spread of F1 while decoupled / F1 peak"
+      text: "the flat regions in F1(t) are associated with m_de losing contact with m_ie"
+      kind: open_spread_fraction
+      select: {model: approximate, quantity: F1}
+      threshold: 0.15
+      direction: at_most
+      unit: "-"
+    - quantity: "Fig. 7(a) fluid model: roughness of p2 relative to p1"
+      text: "the p2(t) waveforms are comparatively smoother due to C2 >> C1"
+      kind: smoothness_ratio
+      select: {model: fluid, quantity: p1, smooth: p2}
+      threshold: 0.5
+      direction: at_most
+      unit: "-"
+    - quantity: "Fig. 7(b) approximate model: roughness of F2 relative to F1"
+      text: "the F2(t) waveforms are comparatively smoother due to k1 >> k2"
+      kind: smoothness_ratio
+      select: {model: approximate, quantity: F1, smooth: F2}
+      threshold: 0.5
+      direction: at_most
+      unit: "-"
+    - quantity: "Fig. 7 share of the period with the decoupler closed: approximate minus fluid"
+      text: "predicted waveforms share essentially the same characteristics"
+      kind: closed_fraction_difference
+      select: {model: approximate, quantity: x}
+      reference_model: fluid
+      threshold: 0.1
+      direction: at_most
+      unit: "-"
+fig8_dynamic_stiffness:
+  source: Fig. 8 and the text about it (X = 0.3 ... 3 mm p-p, up to 50 Hz)
+  claims:
+    - quantity: "Fig. 8 approximate vs fluid model: largest relative |K*| difference on the grid"
+      text: "nearly identical dynamic stiffness spectra are obtained"
+      kind: model_magnitude_difference_max
+      model: approximate
+      reference_model: fluid
+      threshold: 0.10
+      direction: at_most
+      unit: "-"
+    - quantity: "Fig. 8 approximate vs fluid model: largest loss-angle difference on the grid"
+      text: "nearly identical dynamic stiffness spectra are obtained"
+      kind: model_loss_angle_difference_max
+      model: approximate
+      reference_model: fluid
+      threshold: 5
+      direction: at_most
+      unit: deg
+    - quantity: "Fig. 8(a) fluid model: peak loss angle at 3 mm minus at 0.3 mm p-p"
+      text: "decoupled ('soft') at small amplitudes; the inertia track coupled at large ones, providing high fluid resistance"
+      kind: loss_peak_increase
+      model: fluid
+      small: 0.3
+      large: 3.0
+      threshold: 10
+      unit: deg
+    - quantity: "Fig. 8(a) fluid model: |K*| at 15 Hz, 3 mm over 0.3 mm p-p"
+      text: "reduced stiffness and damping in the decoupled ('soft') state"
+      kind: magnitude_ratio
+      model: fluid
+      small: 0.3
+      large: 3.0
+      freq_hz: 15.0
+      threshold: 1.2
+      unit: "-"
+quasi_linear_estimates:
+  source: text above Table 4, mount D at X = 2 mm
+  model: fluid
+  amplitude_pp_mm: 2.0
+  tolerance: 0.15
+  note: the fluid parameters were calibrated to reproduce these (paper_notes.md A11), so this row checks the calibration on the full Fig. 8 grid, not an independent prediction
+  parameters:
+    k_r: ["379 N/mm", stiffness]
+    b_r: ["142 N-s/m", damping]
+    k_1: ["344 N/mm", stiffness]
+    b_ie: ["2300 N-s/m", damping]
+    m_ie: ["37.6 kg", mass]

@@ -214,3 +214,88 @@ def test_stiffness_tables_from_spreadsheets_and_with_bad_frequencies(tmp_path, c
     table.write_text(rows.replace("0.5,2", "-1,2"))
     out.unlink()
     assert main(base) == EXIT_BAD_INPUT and "must be positive" in capsys.readouterr().err and not out.exists()
+
+
+FLUID_FILE = VEHICLE_FILE.parent / "mount_D_fluid.yaml"
+
+
+def test_rig_commands_write_tidy_tables_and_refuse_linear_mounts(tmp_path, capsys):
+    import pandas as pd
+
+    waveform = tmp_path / "w.csv"
+    assert (
+        main(
+            ["waveform", "--mount", str(FLUID_FILE), "--freq-hz", "5", "--amplitude-pp-mm", "1", "--out", str(waveform)]
+        )
+        == 0
+    )
+    table = pd.read_csv(waveform)
+    assert {"p1", "p2", "x", "F_T"} <= set(table["quantity"]) and table["phase"].max() < 3.0
+    out = tmp_path / "w2.csv"
+    assert (
+        main(["waveform", "--mount", str(RUBBER_FILE), "--freq-hz", "5", "--amplitude-pp-mm", "1", "--out", str(out)])
+        == EXIT_BAD_INPUT
+    )
+    assert "fluid or approximate" in capsys.readouterr().err and not out.exists()
+    assert (
+        main(["waveform", "--mount", str(FLUID_FILE), "--freq-hz", "-5", "--amplitude-pp-mm", "1", "--out", str(out)])
+        == EXIT_BAD_INPUT
+    )
+    assert not out.exists()
+    stiffness = tmp_path / "k.csv"
+    assert (
+        main(
+            [
+                "stiffness",
+                "--mount",
+                str(FLUID_FILE),
+                "--freq-min-hz",
+                "5",
+                "--freq-max-hz",
+                "25",
+                "--freq-step-hz",
+                "10",
+                "--amplitude-pp-mm",
+                "2",
+                "--label",
+                "fluid",
+                "--out",
+                str(stiffness),
+            ]
+        )
+        == 0
+    )
+    k = pd.read_csv(stiffness)
+    assert list(k["freq_hz"]) == [5.0, 15.0, 25.0] and set(k["model"]) == {"fluid"} and k["periodic"].all()
+    estimate = tmp_path / "e.csv"
+    assert main(["estimate", "--stiffness", str(stiffness), "--out", str(estimate)]) == EXIT_BAD_INPUT
+    assert "at least 5 frequencies" in capsys.readouterr().err and not estimate.exists()
+    figure = tmp_path / "k.png"
+    assert main(["plot-stiffness", "--stiffness", str(stiffness), "--out", str(figure)]) == 0
+    assert (
+        main(
+            [
+                "plot-stiffness",
+                "--stiffness",
+                str(stiffness),
+                "--difference",
+                "approximate",
+                "fluid",
+                "--out",
+                str(tmp_path / "d.png"),
+            ]
+        )
+        == EXIT_BAD_INPUT
+    )
+    assert "needs both" in capsys.readouterr().err
+
+
+def test_concat_refuses_tables_with_different_columns(tmp_path, capsys):
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    a.write_text("x,y\n1,2\n")
+    b.write_text("x,z\n1,2\n")
+    out = tmp_path / "c.csv"
+    assert main(["concat", str(a), str(b), "--out", str(out)]) == EXIT_BAD_INPUT
+    assert "columns differ" in capsys.readouterr().err and not out.exists()
+    assert main(["concat", str(a), str(a), "--out", str(out)]) == 0
+    assert out.read_text().count("\n") == 3

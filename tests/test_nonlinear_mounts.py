@@ -125,3 +125,35 @@ def test_decoupled_at_small_amplitude_coupled_at_large(fluid):
     assert large.switches_per_period > 0 and np.mean(large.modes != "free") > 0.5
     assert abs(large.dynamic_stiffness) > 1.2 * abs(small.dynamic_stiffness)
     assert np.angle(large.dynamic_stiffness) > 5 * np.angle(small.dynamic_stiffness)
+
+
+def test_quasi_linear_estimate_from_the_fluid_model_at_2_mm_gives_back_mount_D(fluid, paper):
+    """The fluid parameters were calibrated (on 15 frequencies) so that this holds; here on another
+    grid of 1-50 Hz, each parameter within 15 % of the paper's mount D (the issue's criterion)."""
+    from hydromount.studies.nonlinear_mounts import estimate_table, stiffness_sweep
+    from hydromount.units import to_si
+
+    table = stiffness_sweep(fluid, np.arange(1.0, 50.1, 3.5), [2e-3], "fluid")
+    fitted = estimate_table(table).iloc[0]
+    for name, (printed, dimension) in paper["quasi_linear_estimates"]["parameters"].items():
+        assert fitted[name] == pytest.approx(to_si(printed, dimension), rel=0.15), name
+
+
+def test_estimator_recovers_quasi_linear_parameters_exactly():
+    from hydromount.analysis.estimation import fit_quasi_linear, quasi_linear_stiffness
+
+    freq_hz = np.linspace(1.0, 50.0, 50)
+    truth = {"k_r": 379e3, "b_r": 142.0, "k_1": 344e3, "b_ie": 2300.0, "m_ie": 37.6}
+    fit = fit_quasi_linear(freq_hz, quasi_linear_stiffness(freq_hz, **truth))
+    for name, value in truth.items():
+        assert getattr(fit, name) == pytest.approx(value, rel=1e-6)
+
+
+def test_paper_values_of_mount_D_agree_with_its_parameter_file(paper):
+    """Mount D's printed values appear twice (the quasi-linear parameter file, and the estimate
+    targets); they must agree."""
+    from hydromount.units import to_si
+
+    spec = load_mount(PARAMS / "mount_quasilinear_D.yaml")
+    for name, (printed, dimension) in paper["quasi_linear_estimates"]["parameters"].items():
+        assert getattr(spec, name) == pytest.approx(to_si(printed, dimension))

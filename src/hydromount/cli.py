@@ -196,7 +196,81 @@ def cmd_stiffness(args) -> None:
     _finite_positive("--amplitude-pp-mm", *args.amplitude_pp_mm)
     if len(set(args.amplitude_pp_mm)) != len(args.amplitude_pp_mm):
         raise UsageError("--amplitude-pp-mm: each amplitude may be given once")
+    spec = load_mount(args.mount)
+    if spec.type in ("fluid", "approximate"):
+        from hydromount.studies.nonlinear_mounts import stiffness_sweep
+
+        label = args.label or spec.type
+        amplitudes_m = [a * 1e-3 for a in args.amplitude_pp_mm]
+        write_csv(_rig_errors(lambda: stiffness_sweep(spec, freq_hz, amplitudes_m, label), args.mount), args.out)
+        return
     write_csv(stiffness_table(args.mount, freq_hz, args.amplitude_pp_mm), args.out)
+
+
+def _rig_errors(run, mount_file: str):
+    """Run a rig study; a model that does not settle or chatters is a clear error, not a traceback."""
+    from hydromount.analysis.hybrid import SwitchingError
+    from hydromount.analysis.rig import NotPeriodicError
+
+    try:
+        return run()
+    except (NotPeriodicError, SwitchingError) as exc:
+        raise UsageError(f"{mount_file}: {exc}") from None
+
+
+def cmd_waveform(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.params import load_mount
+    from hydromount.studies.nonlinear_mounts import waveform_table
+
+    spec = load_mount(args.mount)
+    if spec.type not in ("fluid", "approximate"):
+        raise UsageError(f"{args.mount}: type: waveforms need a fluid or approximate mount, got {spec.type!r}")
+    _finite_positive("--freq-hz", args.freq_hz)
+    _finite_positive("--amplitude-pp-mm", args.amplitude_pp_mm)
+    table = _rig_errors(
+        lambda: waveform_table(spec, args.freq_hz, args.amplitude_pp_mm * 1e-3, args.label or spec.type), args.mount
+    )
+    write_csv(table, args.out)
+
+
+def cmd_estimate(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.studies.nonlinear_mounts import estimate_table
+
+    table = _read_csv(args.stiffness, ("freq_hz", "re_N_per_m", "im_N_per_m"), "a dynamic-stiffness table")
+    _numeric(table, args.stiffness, ("freq_hz", "re_N_per_m", "im_N_per_m"))
+    try:
+        fitted = estimate_table(table, args.freq_min_hz, args.freq_max_hz)
+    except ValueError as exc:
+        raise UsageError(f"{args.stiffness}: {exc}") from None
+    write_csv(fitted, args.out)
+
+
+def cmd_plot_stiffness(args) -> None:
+    from hydromount.plots import stiffness_difference_figure, stiffness_figure
+
+    table = _read_csv(
+        args.stiffness,
+        ("model", "amplitude_pp_mm", "freq_hz", "magnitude_N_per_m", "loss_angle_deg"),
+        "a table from 'hydromount stiffness' of a fluid or approximate mount",
+    )
+    _numeric(table, args.stiffness, ("amplitude_pp_mm", "freq_hz", "magnitude_N_per_m", "loss_angle_deg"))
+    if args.difference:
+        if set(table["model"]) < {args.difference[0], args.difference[1]}:
+            raise UsageError(f"{args.stiffness}: model: needs both {args.difference}")
+        _save(stiffness_difference_figure(table, *args.difference, args.title), args.out)
+    else:
+        _save(stiffness_figure(table, args.title), args.out)
+
+
+def cmd_plot_waveforms(args) -> None:
+    from hydromount.plots import waveform_figure
+
+    table = _read_csv(
+        args.waveforms, ("model", "phase", "quantity", "unit", "value"), "a table from 'hydromount waveform'"
+    )
+    _save(waveform_figure(table, args.title), args.out)
 
 
 def cmd_frf(args) -> None:
@@ -274,6 +348,18 @@ def cmd_plot_spectra(args) -> None:
     except KeyError as exc:
         raise UsageError(f"{args.spectra}: dof: {exc.args[0]}") from None
     _save(fig, args.out)
+
+
+def cmd_concat(args) -> None:
+    import pandas as pd
+
+    from hydromount.io import write_csv
+
+    tables = [_read_csv(path) for path in args.tables]
+    columns = [list(t.columns) for t in tables]
+    if any(c != columns[0] for c in columns):
+        raise UsageError(f"{', '.join(args.tables)}: columns differ between the tables")
+    write_csv(pd.concat(tables, ignore_index=True), args.out)
 
 
 def cmd_replicate(args) -> None:
@@ -394,10 +480,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "stiffness",
-        help="blocked dynamic stiffness of a linear mount (test rig)",
-        description="Dynamic stiffness K*(f) of a mount on a virtual test rig with the base blocked, "
-        "in the table format the direct-inversion method reads "
-        "(freq_hz, amplitude_pp_mm, re_N_per_m, im_N_per_m, ...).",
+        help="dynamic stiffness of a mount on the virtual test rig (Fig. 8, direct-inversion input)",
+        description="Dynamic stiffness K*(f, X) of a mount on a virtual test rig with the base blocked, in the "
+        "table format the direct-inversion method reads (freq_hz, amplitude_pp_mm, re_N_per_m, im_N_per_m, ...). "
+        "Linear mounts: exact. Fluid and approximate mounts: time integration to the periodic steady state at "
+        "each point, x(t) = X/2 sin(2 pi f t) with X the peak-to-peak displacement.",
     )
     p.add_argument("--mount", required=True, help="mount parameter file")
     freq_options(p, step=0.25)
@@ -408,8 +495,68 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         help="peak-to-peak excitation [mm]; repeatable (default: 2)",
     )
+    p.add_argument("--label", default="", help="model label (fluid/approximate mounts; default: the mount type)")
     p.add_argument("--out", required=True, help="CSV output")
     p.set_defaults(run=cmd_stiffness)
+
+    p = sub.add_parser(
+        "concat",
+        help="stack result tables with the same columns into one CSV",
+        description="Concatenate CSV tables that have identical columns (e.g. per-amplitude sweeps).",
+    )
+    p.add_argument("tables", nargs="+", help="CSV tables")
+    p.add_argument("--out", required=True, help="CSV output")
+    p.set_defaults(run=cmd_concat)
+
+    p = sub.add_parser(
+        "waveform",
+        help="steady waveforms of a non-linear mount on the test rig (Fig. 7)",
+        description="One steady period of x(t) = X/2 sin(2 pi f t) on the piston, base blocked: "
+        "the transmitted force and the internal waveforms (fluid: p1, p2; "
+        "approximate: F1, F2). Tidy CSV: model,t_s,phase,quantity,unit,value,decoupler.",
+    )
+    p.add_argument("--mount", required=True, help="a fluid or approximate mount file")
+    p.add_argument("--freq-hz", type=float, required=True, help="excitation frequency [Hz]")
+    p.add_argument("--amplitude-pp-mm", type=float, required=True, help="peak-to-peak displacement [mm]")
+    p.add_argument("--label", default="", help="model label in the output (default: the mount type)")
+    p.add_argument("--out", required=True, help="CSV output")
+    p.set_defaults(run=cmd_waveform)
+
+    p = sub.add_parser(
+        "estimate",
+        help="quasi-linear parameters from dynamic stiffness spectra",
+        description="Fit k_r, b_r, k_1, b_ie, m_ie of the quasi-linear model to K*(f) (columns "
+        "freq_hz, re_N_per_m, im_N_per_m), per model and amplitude_pp_mm when present.",
+    )
+    p.add_argument("--stiffness", required=True, help="dynamic-stiffness CSV, measured or virtual")
+    p.add_argument("--freq-min-hz", type=float, default=0.0, help="lowest frequency used (default: all)")
+    p.add_argument("--freq-max-hz", type=float, default=float("inf"), help="highest frequency used (default: all)")
+    p.add_argument("--out", required=True, help="CSV output")
+    p.set_defaults(run=cmd_estimate)
+
+    p = sub.add_parser(
+        "plot-stiffness",
+        help="plot dynamic stiffness spectra (Fig. 8)",
+        description="|K*| and loss angle vs frequency, one panel column per model, one curve per "
+        "amplitude; with --difference A B, the difference between models A and B.",
+    )
+    p.add_argument("--stiffness", required=True, help="CSV from 'hydromount stiffness' (fluid/approximate)")
+    p.add_argument("--difference", nargs=2, metavar=("MODEL_A", "MODEL_B"), help="plot A minus B instead")
+    p.add_argument("--title", default="", help="figure title")
+    p.add_argument("--out", required=True, help="image file")
+    p.set_defaults(run=cmd_plot_stiffness)
+
+    p = sub.add_parser(
+        "plot-waveforms",
+        help="plot rig waveforms (Fig. 7)",
+        description="One panel per model: its internal waveforms over one steady period.",
+    )
+    p.add_argument(
+        "--waveforms", required=True, help="CSV from 'hydromount waveform' (several models may be concatenated)"
+    )
+    p.add_argument("--title", default="", help="figure title")
+    p.add_argument("--out", required=True, help="image file")
+    p.set_defaults(run=cmd_plot_waveforms)
 
     p = sub.add_parser(
         "frf",

@@ -202,3 +202,110 @@ def spectra_figure(
         fig.suptitle(title)
     fig.tight_layout()
     return fig
+
+
+AMPLITUDE_MARKERS = ["D", "s", "^", "o", "v", "P", "X"]  # Fig. 8's key: diamond, square, triangle, circle, ...
+
+
+def stiffness_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
+    """Fig. 8: |K*| [N/mm] (top) and loss angle [deg] (bottom) vs frequency, a column per model,
+    one marker per peak-to-peak amplitude."""
+    apply_style()
+    models = list(dict.fromkeys(table["model"]))
+    fig, axes = plt.subplots(2, len(models), figsize=(4.8 * len(models), 6.0), squeeze=False, sharex=True, sharey="row")
+    amplitudes = sorted(set(table["amplitude_pp_mm"]))
+    for column, model in enumerate(models):
+        for k, amplitude in enumerate(amplitudes):
+            rows = table[(table["model"] == model) & (table["amplitude_pp_mm"] == amplitude)].sort_values("freq_hz")
+            style = {
+                "marker": AMPLITUDE_MARKERS[k % len(AMPLITUDE_MARKERS)],
+                "ms": 3.5,
+                "lw": 0.8,
+                "label": f"X = {amplitude:g} mm (p-p)",
+            }
+            axes[0, column].plot(rows["freq_hz"], rows["magnitude_N_per_m"] / 1e3, **style)
+            axes[1, column].plot(rows["freq_hz"], rows["loss_angle_deg"], **style)
+        axes[0, column].set_title(f"({chr(ord('a') + column)}) {model.replace('_', ' ')} model")
+        axes[1, column].set_xlabel("frequency [Hz]")
+        for ax in axes[:, column]:
+            ax.grid(True, color="0.9", lw=0.5)
+    axes[0, 0].set_ylabel("|K*| [N/mm]")
+    axes[1, 0].set_ylabel("loss angle [deg]")
+    axes[0, -1].legend(loc="best", frameon=False)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def stiffness_difference_figure(table: pd.DataFrame, model_a: str, model_b: str, title: str = "") -> plt.Figure:
+    """Relative |K*| difference [%] and loss-angle difference [deg] of model_a minus model_b."""
+    apply_style()
+    fig, axes = plt.subplots(2, 1, figsize=(6.0, 5.6), sharex=True)
+    for k, amplitude in enumerate(sorted(set(table["amplitude_pp_mm"]))):
+        pair = [
+            table[(table["model"] == m) & (table["amplitude_pp_mm"] == amplitude)].set_index("freq_hz")
+            for m in (model_a, model_b)
+        ]
+        common = pair[0].index.intersection(pair[1].index)
+        a, b = pair[0].loc[common], pair[1].loc[common]
+        style = {
+            "marker": AMPLITUDE_MARKERS[k % len(AMPLITUDE_MARKERS)],
+            "ms": 3.5,
+            "lw": 0.8,
+            "label": f"X = {amplitude:g} mm (p-p)",
+        }
+        axes[0].plot(common, 100 * (a["magnitude_N_per_m"] / b["magnitude_N_per_m"] - 1), **style)
+        axes[1].plot(common, a["loss_angle_deg"] - b["loss_angle_deg"], **style)
+    for ax, bound in zip(axes, (10, 5), strict=True):
+        for sign in (-1, 1):
+            ax.axhline(sign * bound, color="0.5", ls="--", lw=0.8)
+        ax.grid(True, color="0.9", lw=0.5)
+    axes[0].set_ylabel(f"|K*| {model_a} / {model_b} - 1 [%]")
+    axes[1].set_ylabel(f"loss angle {model_a} - {model_b} [deg]")
+    axes[1].set_xlabel("frequency [Hz]")
+    axes[0].legend(loc="best", frameon=False, fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def waveform_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
+    """Fig. 7: one panel per model, its internal waveforms over one steady period (p1 solid, p2
+    dashed; F1 solid, F2 dashed), with the decoupler-closed intervals shaded."""
+    apply_style()
+    models = list(dict.fromkeys(table["model"]))
+    fig, axes = plt.subplots(len(models), 1, figsize=(6.4, 2.8 * len(models)), squeeze=False, sharex=True)
+    pairs = {"p1": "-", "p2": "--", "F1": "-", "F2": "--"}
+    for ax, model in zip(axes[:, 0], models, strict=True):
+        rows = table[table["model"] == model]
+        shown = [q for q in pairs if q in set(rows["quantity"])]
+        for quantity in shown:
+            curve = rows[rows["quantity"] == quantity]
+            ax.plot(
+                curve["phase"],
+                curve["value"],
+                ls=pairs[quantity],
+                color="black",
+                lw=1.1,
+                label=f"{quantity} [{curve['unit'].iloc[0]}]",
+            )
+        closed = rows[rows["quantity"] == shown[0]]
+        ax.fill_between(
+            closed["phase"],
+            0,
+            1,
+            where=(closed["decoupler"] != "free").to_numpy(),
+            color="0.88",
+            transform=ax.get_xaxis_transform(),
+            label="decoupler closed",
+        )
+        ax.set_title(f"{model.replace('_', ' ')} model")
+        ax.legend(loc="best", frameon=False, fontsize=7)
+        ax.grid(True, color="0.9", lw=0.5)
+    axes[-1, 0].set_xlabel("time / period")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig

@@ -94,14 +94,16 @@ def table1_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
     return rows
 
 
-def claim_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
+def claim_rows(study: str, paper: dict, table: pd.DataFrame, evaluate=None) -> list[dict]:
     """One row per claim about a figure: a printed number against its tolerance, or a qualitative
-    statement against the threshold we hold it to (then ``paper`` and ``tolerance`` are empty)."""
+    statement against the threshold we hold it to (then ``paper`` and ``tolerance`` are empty).
+    ``evaluate(claim, table)`` reads the replicated value (default: spectra/FRF claims)."""
     from hydromount.studies.claims import claim_value
 
+    evaluate = evaluate or claim_value
     rows = []
     for claim in paper["claims"]:
-        value = claim_value(claim, table)
+        value = evaluate(claim, table)
         if "threshold" in claim:
             at_most = claim.get("direction", "at_least") == "at_most"
             bound = f"{'<=' if at_most else '>='} {claim['threshold']} {claim['unit']}"
@@ -116,6 +118,42 @@ def claim_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
     return rows
 
 
+def waveform_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
+    from hydromount.studies.claims import waveform_claim_value
+
+    return claim_rows(study, paper, table, waveform_claim_value)
+
+
+def stiffness_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
+    from hydromount.studies.claims import stiffness_claim_value
+
+    return claim_rows(study, paper, table, stiffness_claim_value)
+
+
+def estimate_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
+    """Quasi-linear parameters estimated from a model's virtual measurement vs mount D's printed ones."""
+    from hydromount.units import to_si
+
+    rows = []
+    fitted = table[(table["model"] == paper["model"]) & np.isclose(table["amplitude_pp_mm"], paper["amplitude_pp_mm"])]
+    for name, (printed, dimension) in paper["parameters"].items():
+        value = to_si(printed, dimension)
+        replicated = float(fitted[name].iloc[0]) if not fitted.empty else np.nan
+        relative = replicated / value - 1 if not fitted.empty else np.nan
+        row = _row(
+            study,
+            f"mount D {name} estimated from the {paper['model']} model at "
+            f"{paper['amplitude_pp_mm']:g} mm p-p: relative difference",
+            0.0,
+            relative,
+            "-",
+            paper["tolerance"],
+            f"{paper['source']}: {printed}; {paper['note']}",
+        )
+        rows.append(row)
+    return rows
+
+
 # Columns each result table must have for its rows to be built (checked by the command).
 REQUIRED_COLUMNS = {
     "table1_models": ("model_type", "status", "dof"),
@@ -123,6 +161,9 @@ REQUIRED_COLUMNS = {
     "table4_modes_quasilinear": ("index", "mode", "fn_hz", "zeta_pct"),
     "fig4_accelerance": ("response", "excitation", "mount", "freq_hz", "mag_db"),
     "fig9_displacement_spectra": ("dof", "mount", "freq_hz", "mag_db"),
+    "fig7_waveforms": ("model", "phase", "quantity", "value", "decoupler"),
+    "fig8_dynamic_stiffness": ("model", "amplitude_pp_mm", "freq_hz", "magnitude_N_per_m", "loss_angle_deg"),
+    "quasi_linear_estimates": ("model", "amplitude_pp_mm", "k_r", "b_r", "k_1", "b_ie", "m_ie"),
 }
 
 # Paper study -> (builder, the result tables it reads). Each builder is called as
@@ -134,6 +175,9 @@ ROW_BUILDERS: dict[str, tuple[Callable[..., list[dict]], tuple[str, ...]]] = {
     "fig4_accelerance": (claim_rows, ("fig4_accelerance",)),
     "fig9_displacement_spectra": (claim_rows, ("fig9_displacement_spectra",)),
     "text_modal_claims": (ratio_rows, ("table3_modes_rubber", "table4_modes_quasilinear")),
+    "fig7_waveforms": (waveform_rows, ("fig7_waveforms",)),
+    "fig8_dynamic_stiffness": (stiffness_rows, ("fig8_dynamic_stiffness",)),
+    "quasi_linear_estimates": (estimate_rows, ("quasi_linear_estimates",)),
 }
 
 

@@ -13,7 +13,7 @@ displacement, K*(f, X) = F_T1 / X_1, with |K*| and the loss angle arg K* [deg].
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -46,6 +46,9 @@ class RigResult:
     impact_loss_J: float
     final_state: np.ndarray
     final_mode: str
+    periodic: bool = True
+    """False when no periodic state was found: the record then spans ``repeat_periods`` periods of
+    the stationary (quasi-periodic or chaotic) response and K* is their average first harmonic."""
 
     @property
     def dynamic_stiffness(self) -> complex:
@@ -66,18 +69,26 @@ def run_rig(
     amplitude_pp_m: float,
     samples_per_period: int = 256,
     tolerance: float = 1e-5,
-    max_periods: int = 300,
+    max_periods: int = 150,
     rtol: float = 1e-7,
     method: str = "Radau",
     max_subharmonic: int = 8,
     initial: tuple[np.ndarray, str] | None = None,
+    average_periods: int = 40,
+    require_periodic: bool = False,
 ) -> RigResult:
     """Drive ``model`` to its periodic steady state and return one repetition of it.
 
     ``initial`` (a state at a period boundary and its mode, e.g. the ``final_state`` of the same
     mount at a neighbouring frequency) shortens the transient; the default is rest. The defaults
     (rtol 1e-7, periodicity to 1e-5 of each state's scale) are checked by a convergence test that
-    tightens both tenfold."""
+    tightens both tenfold.
+
+    A clearance system need not settle to a periodic state at all (grazing contacts can make it
+    quasi-periodic or chaotic). If none repeating after up to ``max_subharmonic`` periods is found
+    within ``max_periods``, the next ``average_periods`` periods are recorded and returned with
+    ``periodic = False`` (as a test machine averages over many cycles), or, with
+    ``require_periodic``, NotPeriodicError is raised."""
     omega = 2 * np.pi * freq_hz
     amplitude = 0.5 * amplitude_pp_m
     period = 1.0 / freq_hz
@@ -104,10 +115,26 @@ def run_rig(
             return _record(
                 model, piston, freq_hz, amplitude_pp_m, k + 1, repeat, y, mode, samples_per_period, rtol, atol, method
             )
-    raise NotPeriodicError(
-        f"no periodic steady state (up to {max_subharmonic} periods long) after {max_periods} "
-        f"periods at {freq_hz:g} Hz, X = {amplitude_pp_m * 1e3:g} mm p-p"
+    if require_periodic:
+        raise NotPeriodicError(
+            f"no periodic steady state (up to {max_subharmonic} periods long) after {max_periods} "
+            f"periods at {freq_hz:g} Hz, X = {amplitude_pp_m * 1e3:g} mm p-p"
+        )
+    result = _record(
+        model,
+        piston,
+        freq_hz,
+        amplitude_pp_m,
+        max_periods,
+        average_periods,
+        y,
+        mode,
+        samples_per_period,
+        rtol,
+        atol,
+        method,
     )
+    return replace(result, periodic=False)
 
 
 def _repeat_length(history, tolerance: float, max_subharmonic: int) -> int:

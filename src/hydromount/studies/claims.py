@@ -56,3 +56,91 @@ def claim_value(claim: dict, table: pd.DataFrame) -> float:
         difference = np.abs(curves[0]["mag_db"].to_numpy() - curves[1]["mag_db"].to_numpy())
         return float(difference.max() if kind == "level_difference_max" else difference.mean())
     raise ValueError(f"unknown claim kind {kind!r}")
+
+
+# ---- Fig. 7: waveforms ---------------------------------------------------------------------------
+
+
+def _waveform(table: pd.DataFrame, model: str, quantity: str) -> pd.DataFrame:
+    rows = table[(table["model"] == model) & (table["quantity"] == quantity)].sort_values("phase")
+    if rows.empty:
+        raise KeyError(f"no {quantity!r} waveform of model {model!r}")
+    return rows
+
+
+def waveform_claim_value(claim: dict, table: pd.DataFrame) -> float:
+    """Fig. 7 claims, per model (``select: {model, quantity[, smooth]}``):
+
+    * ``closed_open_peak_ratio``: max |value| while the decoupler is closed / max |value| while open;
+    * ``open_spread_fraction``: standard deviation of the value while open / max |value| overall;
+    * ``smoothness_ratio``: the largest step between samples of ``smooth`` relative to its range,
+      over the same for ``quantity`` (below 1: ``smooth`` is the smoother waveform);
+    * ``closed_fraction_difference``: |share of the period with the decoupler closed, model minus
+      ``reference_model``|.
+    """
+    kind, select = claim["kind"], claim["select"]
+    if kind == "closed_fraction_difference":
+        fractions = []
+        for model in (select["model"], claim["reference_model"]):
+            rows = _waveform(table, model, select["quantity"])
+            fractions.append(float(np.mean(rows["decoupler"] != "free")))
+        return abs(fractions[0] - fractions[1])
+    rows = _waveform(table, select["model"], select["quantity"])
+    value = rows["value"].to_numpy()
+    closed = (rows["decoupler"] != "free").to_numpy()
+    if kind == "closed_open_peak_ratio":
+        if closed.all() or not closed.any():
+            raise ValueError(f"model {select['model']!r}: the decoupler never switches in this record")
+        return float(np.abs(value[closed]).max() / np.abs(value[~closed]).max())
+    if kind == "open_spread_fraction":
+        return float(value[~closed].std() / np.abs(value).max())
+    if kind == "smoothness_ratio":
+        smooth = _waveform(table, select["model"], select["smooth"])["value"].to_numpy()
+
+        def roughness(values):
+            return np.abs(np.diff(values)).max() / np.ptp(values)
+
+        return float(roughness(smooth) / roughness(value))
+    raise ValueError(f"unknown waveform claim kind {kind!r}")
+
+
+# ---- Fig. 8: dynamic stiffness -------------------------------------------------------------------
+
+
+def stiffness_claim_value(claim: dict, table: pd.DataFrame) -> float:
+    """Fig. 8 claims:
+
+    * ``model_magnitude_difference_max``: max over the grid of | |K*_model| / |K*_reference| - 1 |;
+    * ``model_loss_angle_difference_max``: max over the grid of |loss angle difference| [deg];
+    * ``loss_peak_increase``: (max loss angle at ``large`` amplitude) - (at ``small``) [deg];
+    * ``magnitude_ratio``: |K*| at ``large`` over |K*| at ``small`` amplitude, at ``freq_hz``.
+    """
+    kind = claim["kind"]
+    if kind.startswith("model_"):
+        a = table[table["model"] == claim["model"]].set_index(["amplitude_pp_mm", "freq_hz"])
+        b = table[table["model"] == claim["reference_model"]].set_index(["amplitude_pp_mm", "freq_hz"])
+        common = a.index.intersection(b.index)
+        if common.empty:
+            raise ValueError(f"models {claim['model']!r} and {claim['reference_model']!r} share no grid point")
+        if kind == "model_magnitude_difference_max":
+            return float((a.loc[common, "magnitude_N_per_m"] / b.loc[common, "magnitude_N_per_m"] - 1).abs().max())
+        if kind == "model_loss_angle_difference_max":
+            return float((a.loc[common, "loss_angle_deg"] - b.loc[common, "loss_angle_deg"]).abs().max())
+    rows = table[table["model"] == claim["model"]]
+
+    def at(amplitude):
+        selected = rows[np.isclose(rows["amplitude_pp_mm"], amplitude)]
+        if selected.empty:
+            raise KeyError(f"no rows of model {claim['model']!r} at {amplitude} mm")
+        return selected
+
+    if kind == "loss_peak_increase":
+        return float(at(claim["large"])["loss_angle_deg"].max() - at(claim["small"])["loss_angle_deg"].max())
+    if kind == "magnitude_ratio":
+
+        def magnitude(amplitude):
+            selected = at(amplitude).set_index("freq_hz")["magnitude_N_per_m"].sort_index()
+            return float(np.interp(claim["freq_hz"], selected.index, selected.to_numpy()))
+
+        return magnitude(claim["large"]) / magnitude(claim["small"])
+    raise ValueError(f"unknown stiffness claim kind {kind!r}")

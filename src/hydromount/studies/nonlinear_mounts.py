@@ -60,6 +60,7 @@ def _stiffness_row(label: str, result: RigResult) -> dict:
         "magnitude_N_per_m": abs(k),
         "loss_angle_deg": float(np.degrees(np.angle(k))),
         "periods_to_steady_state": result.periods_to_steady_state,
+        "periodic": result.periodic,
         "repeat_periods": result.repeat_periods,
         "switches_per_period": result.switches_per_period,
         "energy_balance_error": result.energy_balance_error,
@@ -67,13 +68,19 @@ def _stiffness_row(label: str, result: RigResult) -> dict:
     }
 
 
-def waveform_table(spec, freq_hz: float, amplitude_pp_m: float, label: str) -> pd.DataFrame:
-    """One steady period of the internal waveforms, tidy: model, t_s, phase (0-1), quantity, unit,
-    value, decoupler (free/upper/lower). Fluid: p1, p2 [kPa]; approximate: F1, F2 [N]; both: x [mm],
-    F_T [N]."""
+def waveform_table(spec, freq_hz: float, amplitude_pp_m: float, label: str, periods: int = 3) -> pd.DataFrame:
+    """``periods`` steady periods of the internal waveforms, tidy: model, t_s, phase (time in
+    periods), quantity, unit, value, decoupler (free/upper/lower). Fluid: p1, p2 [kPa];
+    approximate: F1, F2 [N]; both: x [mm], F_T [N]. A steady state that repeats after m periods is
+    tiled (m < periods) or cut (m > periods) to that length."""
     model = rig_model(spec, amplitude_pp_m)
     result = run_rig(model, freq_hz, amplitude_pp_m, samples_per_period=512)
-    t = result.t_s - result.t_s[0]
+    per_period = len(result.t_s) // result.repeat_periods
+    count = periods * per_period
+    tiles = -(-count // len(result.t_s))
+    index = np.tile(np.arange(len(result.t_s)), tiles)[:count]
+    result = _take(result, index)
+    t = np.arange(count) / (per_period * freq_hz)
     series = {("x", "mm"): result.displacement_m * 1e3, ("F_T", "N"): result.transmitted_force_N}
     if isinstance(model, FluidMountModel):
         series[("p1", "kPa")] = result.states[:, 0] / 1e3
@@ -99,6 +106,21 @@ def waveform_table(spec, freq_hz: float, amplitude_pp_m: float, label: str) -> p
         for (name, unit), values in series.items()
     ]
     return pd.concat(frames, ignore_index=True)
+
+
+def _take(result: RigResult, index: np.ndarray) -> RigResult:
+    """The samples of ``result`` at ``index`` (times are rebuilt by the caller)."""
+    from dataclasses import replace
+
+    return replace(
+        result,
+        t_s=result.t_s[index],
+        displacement_m=result.displacement_m[index],
+        velocity_m_per_s=result.velocity_m_per_s[index],
+        transmitted_force_N=result.transmitted_force_N[index],
+        states=result.states[index],
+        modes=result.modes[index],
+    )
 
 
 def estimate_table(stiffness: pd.DataFrame, freq_min_hz: float = 0.0, freq_max_hz: float = np.inf) -> pd.DataFrame:
