@@ -34,3 +34,28 @@ def rubber_network():
 @pytest.fixture(scope="session")
 def quasi_linear_network():
     return load_network(VEHICLE_FILE, QUASI_LINEAR_FILE)
+
+
+def quasi_linear_table_mount(directory: Path) -> Path:
+    """Write mount D's quasi-linear blocked stiffness (0.5-60 Hz, 0.25 Hz steps) with the
+    `stiffness` command, and a dynamic_stiffness_table mount file reading it; return that file."""
+    from hydromount.cli import main
+
+    table = directory / "k.csv"
+    arguments = [
+        "stiffness",
+        "--mount",
+        str(QUASI_LINEAR_FILE),
+        "--freq-min-hz",
+        "0.5",
+        "--freq-max-hz",
+        "60",
+        "--freq-step-hz",
+        "0.25",
+        "--out",
+        str(table),
+    ]
+    assert main(arguments) == 0
+    mount_file = directory / "di.yaml"
+    mount_file.write_text(f"type: dynamic_stiffness_table\nname: D\ntable: {table.name}\namplitude_pp: 2 mm\n")
+    return mount_file

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import QUASI_LINEAR_FILE, RUBBER_FILE, VEHICLE_FILE
+from conftest import QUASI_LINEAR_FILE, RUBBER_FILE, VEHICLE_FILE, quasi_linear_table_mount
 
 from hydromount.analysis.frf import convert, frf, modal_receptance, receptance
 from hydromount.analysis.stiffness import blocked_dynamic_stiffness
@@ -148,29 +148,7 @@ def test_direct_inversion_is_exact_for_m_ie_inertia_relative_to_the_body():
 def test_direct_inversion_through_the_table_equals_the_exact_stiffness(tmp_path):
     """Fig. 4's direct-inversion curve is read through the 0.25 Hz table; it must equal the FRF with
     the exact K*_dp element to 1e-4 of each FRF's peak (0.004 dB)."""
-    from hydromount.cli import main
-
-    table = tmp_path / "k.csv"
-    assert (
-        main(
-            [
-                "stiffness",
-                "--mount",
-                str(QUASI_LINEAR_FILE),
-                "--freq-min-hz",
-                "0.5",
-                "--freq-max-hz",
-                "60",
-                "--freq-step-hz",
-                "0.25",
-                "--out",
-                str(table),
-            ]
-        )
-        == 0
-    )
-    mount_file = tmp_path / "di.yaml"
-    mount_file.write_text(f"type: dynamic_stiffness_table\nname: D\ntable: {table.name}\namplitude_pp: 2 mm\n")
+    mount_file = quasi_linear_table_mount(tmp_path)
     lumped = load_network(VEHICLE_FILE, QUASI_LINEAR_FILE)
     exact = _direct_inversion(lumped, mount_from_spec(load_mount(QUASI_LINEAR_FILE)))
     tabulated = load_network(VEHICLE_FILE, mount_file)
@@ -178,29 +156,7 @@ def test_direct_inversion_through_the_table_equals_the_exact_stiffness(tmp_path)
 
 
 def test_table_mount_interpolates_the_stiffness_it_was_built_from(tmp_path):
-    from hydromount.cli import main
-
-    table = tmp_path / "k.csv"
-    assert (
-        main(
-            [
-                "stiffness",
-                "--mount",
-                str(QUASI_LINEAR_FILE),
-                "--freq-min-hz",
-                "0.5",
-                "--freq-max-hz",
-                "60",
-                "--freq-step-hz",
-                "0.25",
-                "--out",
-                str(table),
-            ]
-        )
-        == 0
-    )
-    mount_file = tmp_path / "di.yaml"
-    mount_file.write_text(f"type: dynamic_stiffness_table\nname: D\ntable: {table.name}\namplitude_pp: 2 mm\n")
+    mount_file = quasi_linear_table_mount(tmp_path)
     tabulated = mount_from_spec(load_mount(mount_file))
     exact = blocked_dynamic_stiffness(mount_from_spec(load_mount(QUASI_LINEAR_FILE)), FREQ_HZ).driving_point
     # Linear interpolation on a 0.25 Hz grid: within 0.5 % of the exact stiffness everywhere.

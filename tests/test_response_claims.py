@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import QUASI_LINEAR_FILE, RUBBER_FILE, VEHICLE_FILE
+from conftest import QUASI_LINEAR_FILE, RUBBER_FILE, VEHICLE_FILE, quasi_linear_table_mount
 
 from hydromount.analysis.transient import HarmonicForce
 from hydromount.paper import REPLICATION_NOTES_FILE
@@ -22,30 +22,7 @@ DIRECT_INVERSION_FILE = VEHICLE_FILE.parent / "mount_D_direct_inversion.yaml"
 @pytest.fixture(scope="module")
 def fig4_table(tmp_path_factory):
     """Fig. 4's table, with the direct-inversion mount reading a stiffness table built here."""
-    from hydromount.cli import main
-
-    directory = tmp_path_factory.mktemp("fig4")
-    table = directory / "k.csv"
-    assert (
-        main(
-            [
-                "stiffness",
-                "--mount",
-                str(QUASI_LINEAR_FILE),
-                "--freq-min-hz",
-                "0.5",
-                "--freq-max-hz",
-                "60",
-                "--freq-step-hz",
-                "0.25",
-                "--out",
-                str(table),
-            ]
-        )
-        == 0
-    )
-    mount = directory / "di.yaml"
-    mount.write_text("type: dynamic_stiffness_table\nname: D\ntable: k.csv\namplitude_pp: 2 mm\n")
+    mount = quasi_linear_table_mount(tmp_path_factory.mktemp("fig4"))
     return frf_table(
         VEHICLE_FILE,
         {**LINEAR_MOUNTS, "direct_inversion": mount},
