@@ -20,11 +20,8 @@
   not replicated: up to 12 dB near the out-of-phase coupled mode (16.5 Hz); see the Fig. 4(a) row
   (paper_notes.md, A8)
 "Fig. 8 approximate vs fluid model: largest relative |K*| difference on the grid": >-
-  not replicated: the models agree at 0.3 mm p-p (every point within 10 % and 5 deg) and below the
-  inertia-track resonance, but near and above it (13-30 Hz) at 1-3 mm p-p the approximate model is up to
-  106 % stiffer: there the fluid model's top chamber reaches its vacuum stage (C_1(p_1)), which the
-  approximate model's constant k_1 does not have; without the vacuum stage they agree within 6 % near the
-  resonance (paper_notes.md, A16)
+  not replicated: within 10 % and 5 deg at 82 % of the grid (all of 0.3 mm and above 30 Hz), but up to 39 %
+  apart below the inertia-track resonance, where the approximate model's single b_ie(X) differs from the
+  fluid model's flow-dependent R_i (paper_notes.md, A16)
 "Fig. 8 approximate vs fluid model: largest loss-angle difference on the grid": >-
-  not replicated: up to 57 deg near the inertia-track resonance at 0.5-3 mm p-p, for the reason of the
-  |K*| row (the vacuum stage of C_1(p_1) in the fluid model only) (paper_notes.md, A16)
+  not replicated: up to 23 deg (0.5 mm p-p, 14 Hz), for the reason of the |K*| row (paper_notes.md, A16)

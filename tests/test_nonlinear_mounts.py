@@ -56,13 +56,14 @@ def test_approximate_model_tends_to_the_quasi_linear_model_as_b_de_grows(freq_hz
     """The text: the quasi-linear model is the limit b_de -> infinity (m_de then rides on m_ie)."""
     spec = load_mount(APPROXIMATE_FILE)
     errors = []
-    for scale in (1e2, 1e4, 1e6):
+    for scale in (1e3, 1e5, 1e7):
         from hydromount.studies.nonlinear_mounts import rig_model
 
-        model = rig_model(spec.model_copy(update={"b_de_scale": scale}), 2e-3)
+        # 0.01 mm p-p keeps the top chamber out of its vacuum stage even at resonance: a linear limit.
+        model = rig_model(spec.model_copy(update={"b_de_scale": scale}), 1e-5)
         p = model.p
         expected = _linear_stiffness(freq_hz, p.k_r, p.b_r, p.k_1, p.k_2, p.b_ie, p.m_ie + p.m_de)
-        result = run_rig(model, freq_hz, 2e-3)
+        result = run_rig(model, freq_hz, 1e-5)
         errors.append(abs(result.dynamic_stiffness - expected) / abs(expected))
     assert errors[2] < 1e-3
     assert errors[0] > errors[1] > errors[2]  # the error falls like 1 / b_de

@@ -16,6 +16,9 @@ velocity of m_de relative to m_ie, 0 <= x_de <= l_ge), W, D (input work and diss
 
 F_1 and F_2 use x_ie + x_de in both states, as Eqs. (8)-(9) and (11) do; Eq. (10b) as printed
 uses x_ie alone, which at the upper stop would shift both springs by l_ge (paper_notes.md, A12).
+The top chamber keeps the fluid model's two stages: F_1 is integrated as a state,
+dF_1/dt = k_1(F_1) (x' - x_ie' - x_de'), with k_1 divided by the vacuum ratio below A_r p_v; a constant
+k_1 cannot follow the fluid model where the vacuum stage is reached (paper_notes.md, A16).
 
 Contact force. In the coupled state m_de rides on m_ie; the force N that m_de exerts on m_ie
 (positive upward, i.e. in +x_de) follows from the m_ie equation with x_de' = 0:
@@ -37,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
+from hydromount.mounts.fluid import _STAGE_BLEND_PA
 from hydromount.params import FluidMountSpec
 
 
@@ -53,6 +57,12 @@ class EffectiveParameters:
     b_ie: float
     b_de: float
     l_ge: float
+    f1_vacuum: float = -np.inf
+    """F_1 = A_r p_v [N] below which the top chamber is in its vacuum stage (-inf: none)."""
+    vacuum_ratio: float = 1.0
+    """k_1 is divided by this in the vacuum stage (the fluid model's compliance ratio)."""
+    f1_blend: float = 1.0
+    """Width [N] of the smooth blend between the stages (A_r times the fluid model's 5 kPa)."""
 
 
 def effective_parameters(
@@ -73,24 +83,32 @@ def effective_parameters(
         b_ie=area_sq * r_i,
         b_de=area_sq * r_d,
         l_ge=fluid.decoupler_gap * fluid.decoupler_area / fluid.piston_area,
+        f1_vacuum=fluid.piston_area * fluid.vacuum_pressure,
+        vacuum_ratio=fluid.vacuum_compliance_ratio,
+        f1_blend=fluid.piston_area * _STAGE_BLEND_PA,
     )
 
 
 class ApproximateMountModel(ClearanceModel):
-    state_names = ("x_ie_m", "v_ie_m_per_s", "x_de_m", "v_de_m_per_s", "work_J", "dissipated_J")
-    n_states = 6
+    state_names = ("x_ie_m", "v_ie_m_per_s", "x_de_m", "v_de_m_per_s", "F1_N", "work_J", "dissipated_J")
+    n_states = 7
 
     def __init__(self, parameters: EffectiveParameters):
         self.p = parameters
         self.gap_length = parameters.l_ge
 
     def initial_state(self) -> tuple[np.ndarray, str]:
-        return np.array([0.0, 0.0, 0.5 * self.gap_length, 0.0, 0.0, 0.0]), FREE
+        return np.array([0.0, 0.0, 0.5 * self.gap_length, 0.0, 0.0, 0.0, 0.0]), FREE
+
+    def top_stiffness(self, f1: float) -> float:
+        """k_1(F_1) [N/m]: the two-stage top chamber of the fluid model, k_1 / ratio in the vacuum stage."""
+        p = self.p
+        weight = 0.5 * (1.0 - np.tanh((f1 - p.f1_vacuum) / p.f1_blend))
+        return p.k_1 / (1.0 + (p.vacuum_ratio - 1.0) * weight)
 
     def elastic_forces(self, y, x) -> tuple[float, float]:
-        """F_1 = k_1 (x - x_ie - x_de), F_2 = k_2 (x_ie + x_de) [N]."""
-        volume = y[0] + y[2]
-        return self.p.k_1 * (x - volume), self.p.k_2 * volume
+        """F_1 (a state: dF_1/dt = k_1(F_1) (x' - x_ie' - x_de')) and F_2 = k_2 (x_ie + x_de) [N]."""
+        return y[4], self.p.k_2 * (y[0] + y[2])
 
     def derivative(self, t, y, mode, x, v):
         p = self.p
@@ -101,9 +119,11 @@ class ApproximateMountModel(ClearanceModel):
             a_ie = (p.b_de * v_de - p.b_ie * v_ie) / p.m_ie
             a_de = (f1 - f2 - p.b_de * v_de) / p.m_de - a_ie
             dissipated = p.b_ie * v_ie**2 + p.b_de * v_de**2
-            return np.array([v_ie, a_ie, v_de, a_de, force_t * v, dissipated + p.b_r * v**2])
+            df1 = self.top_stiffness(f1) * (v - v_ie - v_de)
+            return np.array([v_ie, a_ie, v_de, a_de, df1, force_t * v, dissipated + p.b_r * v**2])
         a_ie = (f1 - f2 - p.b_ie * v_ie) / (p.m_ie + p.m_de)
-        return np.array([v_ie, a_ie, 0.0, 0.0, force_t * v, p.b_ie * v_ie**2 + p.b_r * v**2])
+        df1 = self.top_stiffness(f1) * (v - v_ie)
+        return np.array([v_ie, a_ie, 0.0, 0.0, df1, force_t * v, p.b_ie * v_ie**2 + p.b_r * v**2])
 
     def contact_force(self, y, x) -> float:
         """N, the force m_de exerts on m_ie in the coupled state [N] (module docstring)."""
@@ -135,9 +155,9 @@ class ApproximateMountModel(ClearanceModel):
         return y
 
     def transmitted_force(self, t, y, x, v):
-        return self.p.k_r * x + self.p.b_r * v + self.elastic_forces(y, x)[0]
+        return self.p.k_r * x + self.p.b_r * v + y[4]
 
     def state_scale(self, amplitude_m: float) -> np.ndarray:
         energy = (self.p.k_r + self.p.k_1) * amplitude_m**2
         speed = amplitude_m * 2 * np.pi * 50.0
-        return np.array([amplitude_m, speed, amplitude_m, speed, energy, energy])
+        return np.array([amplitude_m, speed, amplitude_m, speed, self.p.k_1 * amplitude_m, energy, energy])
