@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
-from hydromount.mounts.fluid import _STAGE_BLEND_PA
+from hydromount.mounts.fluid import _STAGE_BLEND_PA, vacuum_stage_weight
 from hydromount.params import FluidMountSpec
 
 
@@ -103,7 +103,7 @@ class ApproximateMountModel(ClearanceModel):
     def top_stiffness(self, f1: float) -> float:
         """k_1(F_1) [N/m]: the two-stage top chamber of the fluid model, k_1 / ratio in the vacuum stage."""
         p = self.p
-        weight = 0.5 * (1.0 - np.tanh((f1 - p.f1_vacuum) / p.f1_blend))
+        weight = vacuum_stage_weight(f1, p.f1_vacuum, p.f1_blend)
         return p.k_1 / (1.0 + (p.vacuum_ratio - 1.0) * weight)
 
     def elastic_forces(self, y, x) -> tuple[float, float]:

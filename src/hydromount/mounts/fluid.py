@@ -31,6 +31,12 @@ from hydromount.params import FluidMountSpec
 _STAGE_BLEND_PA = 5e3
 
 
+def vacuum_stage_weight(value: float, threshold: float, blend: float) -> float:
+    """0 above ``threshold``, 1 below, blended smoothly over about +-``blend`` (same units): how far
+    the top chamber is in its vacuum stage. Shared by the fluid and the approximate model."""
+    return 0.5 * (1.0 - np.tanh((value - threshold) / blend))
+
+
 class FluidMountModel(ClearanceModel):
     state_names = ("p1_Pa", "p2_Pa", "q_i_m3_per_s", "q_d_m3_per_s", "V_d_m3", "work_J", "dissipated_J")
     n_states = 7
@@ -45,7 +51,7 @@ class FluidMountModel(ClearanceModel):
     def top_compliance(self, p1: float) -> float:
         """C_1(p_1) [m^5/N]: the vacuum stage softens the top chamber below p_v."""
         s = self.spec
-        weight = 0.5 * (1.0 - np.tanh((p1 - s.vacuum_pressure) / _STAGE_BLEND_PA))
+        weight = vacuum_stage_weight(p1, s.vacuum_pressure, _STAGE_BLEND_PA)
         return s.top_compliance * (1.0 + (s.vacuum_compliance_ratio - 1.0) * weight)
 
     def track_resistance(self, q: float) -> float:
