@@ -88,6 +88,7 @@ def built(tmp_path_factory) -> Path:
         str(workdir / "tests" / "config_ci.yaml"),
     )
     assert report.returncode == 0, report.stderr[-4000:]
+    assert "ERROR/" not in report.stderr, "a report caption is not valid reStructuredText"
     return workdir
 
 
