@@ -182,7 +182,11 @@ def amplitude_label(amplitude_pp_mm):
 
 FIG8_AMPLITUDES = [amplitude_label(a) for a in config["fig8"]["amplitudes_pp_mm"]]
 DIRECT_INVERSION_AMPLITUDE = amplitude_label(config["direct_inversion_amplitude_pp_mm"])
-RIG_MOUNTS = {"fluid": config["mounts"]["fluid"], "approximate": config["mounts"]["approximate"]}
+RIG_MOUNTS = {
+    "fluid": config["mounts"]["fluid"],
+    "approximate": config["mounts"]["approximate"],
+    "approximate_flow_law": config["mounts"]["approximate_flow_law"],
+}
 
 
 rule fig8_sweep:
@@ -192,7 +196,8 @@ rule fig8_sweep:
     output:
         "results/fig8/{model}_{amplitude}mm.csv",
     wildcard_constraints:
-        model="fluid|approximate",
+        model="fluid|approximate|approximate_flow_law",
+        amplitude=r"[0-9.]+",
     params:
         hydromount=HYDROMOUNT,
         grid=lambda wildcards: "--freq-min-hz {freq_min_hz} --freq-max-hz {freq_max_hz} --freq-step-hz {freq_step_hz}".format(
@@ -211,7 +216,7 @@ rule fig8_sweep:
 
 rule fig8_dynamic_stiffness:
     input:
-        expand("results/fig8/{model}_{amplitude}mm.csv", model=["fluid", "approximate"], amplitude=FIG8_AMPLITUDES),
+        expand("results/fig8/{model}_{amplitude}mm.csv", model=list(RIG_MOUNTS), amplitude=FIG8_AMPLITUDES),
     output:
         report("results/fig8_dynamic_stiffness.csv", caption="report/fig8_data.rst", category="Tables"),
     params:

@@ -11,7 +11,8 @@ properties:
       direct_inversion: {type: string}
       fluid: {type: string}
       approximate: {type: string}
-    required: [rubber, quasi_linear, direct_inversion, fluid, approximate]
+      approximate_flow_law: {type: string}
+    required: [rubber, quasi_linear, direct_inversion, fluid, approximate, approximate_flow_law]
     additionalProperties: false
   paper_results: {type: string, description: the paper's printed results}
   replication_notes: {type: string, description: our explanations of differences}

@@ -8,6 +8,7 @@ mounts:
   direct_inversion: params/mount_D_direct_inversion.yaml
   fluid: params/mount_D_fluid.yaml
   approximate: params/mount_D_approximate.yaml
+  approximate_flow_law: params/mount_D_approximate_flow_law.yaml
 direct_inversion_amplitude_pp_mm: 2.0
 paper_results: data/paper_results.yaml
 replication_notes: data/replication_notes.yaml

@@ -229,6 +229,22 @@ fig8_dynamic_stiffness:
       threshold: 5
       direction: at_most
       unit: deg
+    - quantity: "Fig. 8 approximate model with the fluid R_i(q) law vs fluid model: largest relative |K*| difference"
+      text: "nearly identical dynamic stiffness spectra are obtained"
+      kind: model_magnitude_difference_max
+      model: approximate_flow_law
+      reference_model: fluid
+      threshold: 0.10
+      direction: at_most
+      unit: "-"
+    - quantity: "Fig. 8 approximate model with the fluid R_i(q) law vs fluid model: largest loss-angle difference"
+      text: "nearly identical dynamic stiffness spectra are obtained"
+      kind: model_loss_angle_difference_max
+      model: approximate_flow_law
+      reference_model: fluid
+      threshold: 5
+      direction: at_most
+      unit: deg
     - quantity: "Fig. 8(a) fluid model: peak loss angle at 3 mm minus at 0.3 mm p-p"
       text: "decoupled ('soft') at small amplitudes; the inertia track coupled at large ones, providing high fluid resistance"
       kind: loss_peak_increase

@@ -158,3 +158,17 @@ def test_paper_values_of_mount_D_agree_with_its_parameter_file(paper):
     spec = load_mount(PARAMS / "mount_quasilinear_D.yaml")
     for name, (printed, dimension) in paper["quasi_linear_estimates"]["parameters"].items():
         assert getattr(spec, name) == pytest.approx(to_si(printed, dimension))
+
+
+@pytest.mark.parametrize(("freq_hz", "amplitude"), [(7.0, 3e-3), (14.0, 0.5e-3)])
+def test_clearance_model_with_the_fluid_laws_reproduces_the_fluid_model(fluid, freq_hz, amplitude):
+    """With the same constitutive laws, the approximate model (Eqs. 8b-12: the clearance element, its
+    contact force and impacts) gives the fluid model's K* to 1 % and 0.5 deg, at points where the
+    paper's constant-parameter version is 10-40 % off (paper_notes.md, A16)."""
+    from hydromount.studies.nonlinear_mounts import rig_model
+
+    approximate = load_mount(PARAMS / "mount_D_approximate_flow_law.yaml")
+    k_fluid = run_rig(FluidMountModel(fluid), freq_hz, amplitude).dynamic_stiffness
+    k_approximate = run_rig(rig_model(approximate, amplitude), freq_hz, amplitude).dynamic_stiffness
+    assert abs(abs(k_approximate) / abs(k_fluid) - 1) < 0.01
+    assert abs(np.degrees(np.angle(k_approximate) - np.angle(k_fluid))) < 0.5

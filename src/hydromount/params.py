@@ -247,6 +247,10 @@ class ApproximateMountSpec(_Frozen):
     source: str = ""
     fluid_model: str
     b_de_scale: Annotated[float, _quantity("dimensionless"), AfterValidator(_positive)] = 1.0
+    # How b_ie follows the fluid model's R_i(q) = R_i0 + R_i1 |q| (paper_notes.md, A13):
+    # "describing_function": one constant at the nominal amplitude X (the paper's reading);
+    # "flow_dependent": the same law, b_ie = A_r^2 (R_i0 + R_i1 A_r |x_ie'|).
+    track_resistance: Literal["describing_function", "flow_dependent"] = "describing_function"
     fluid: FluidMountSpec | None = None
 
 

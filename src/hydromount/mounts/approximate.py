@@ -63,6 +63,8 @@ class EffectiveParameters:
     """k_1 is divided by this in the vacuum stage (the fluid model's compliance ratio)."""
     f1_blend: float = 1.0
     """Width [N] of the smooth blend between the stages (A_r times the fluid model's 5 kPa)."""
+    b_ie_per_speed: float = 0.0
+    """With a flow-dependent track: b_ie = b_ie + b_ie_per_speed |x_ie'| [N s^2/m^2] (0: constant)."""
 
 
 def effective_parameters(
@@ -106,6 +108,10 @@ class ApproximateMountModel(ClearanceModel):
         weight = vacuum_stage_weight(f1, p.f1_vacuum, p.f1_blend)
         return p.k_1 / (1.0 + (p.vacuum_ratio - 1.0) * weight)
 
+    def track_damping(self, v_ie: float) -> float:
+        """b_ie [N-s/m]: constant, or the fluid model's R_i(q) law in effective form."""
+        return self.p.b_ie + self.p.b_ie_per_speed * abs(v_ie)
+
     def elastic_forces(self, y, x) -> tuple[float, float]:
         """F_1 (a state: dF_1/dt = k_1(F_1) (x' - x_ie' - x_de')) and F_2 = k_2 (x_ie + x_de) [N]."""
         return y[4], self.p.k_2 * (y[0] + y[2])
@@ -113,23 +119,24 @@ class ApproximateMountModel(ClearanceModel):
     def derivative(self, t, y, mode, x, v):
         p = self.p
         v_ie, v_de = y[1], y[3]
+        b_ie = self.track_damping(v_ie)
         f1, f2 = self.elastic_forces(y, x)
         force_t = p.k_r * x + p.b_r * v + f1
         if mode == FREE:
-            a_ie = (p.b_de * v_de - p.b_ie * v_ie) / p.m_ie
+            a_ie = (p.b_de * v_de - b_ie * v_ie) / p.m_ie
             a_de = (f1 - f2 - p.b_de * v_de) / p.m_de - a_ie
-            dissipated = p.b_ie * v_ie**2 + p.b_de * v_de**2
+            dissipated = b_ie * v_ie**2 + p.b_de * v_de**2
             df1 = self.top_stiffness(f1) * (v - v_ie - v_de)
             return np.array([v_ie, a_ie, v_de, a_de, df1, force_t * v, dissipated + p.b_r * v**2])
-        a_ie = (f1 - f2 - p.b_ie * v_ie) / (p.m_ie + p.m_de)
+        a_ie = (f1 - f2 - b_ie * v_ie) / (p.m_ie + p.m_de)
         df1 = self.top_stiffness(f1) * (v - v_ie)
-        return np.array([v_ie, a_ie, 0.0, 0.0, df1, force_t * v, p.b_ie * v_ie**2 + p.b_r * v**2])
+        return np.array([v_ie, a_ie, 0.0, 0.0, df1, force_t * v, b_ie * v_ie**2 + p.b_r * v**2])
 
     def contact_force(self, y, x) -> float:
         """N, the force m_de exerts on m_ie in the coupled state [N] (module docstring)."""
         p = self.p
         f1, f2 = self.elastic_forces(y, x)
-        return (p.m_ie * (f1 - f2) + p.m_de * p.b_ie * y[1]) / (p.m_ie + p.m_de)
+        return (p.m_ie * (f1 - f2) + p.m_de * self.track_damping(y[1]) * y[1]) / (p.m_ie + p.m_de)
 
     def gap(self, y):
         return y[2]
