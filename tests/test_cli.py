@@ -39,24 +39,26 @@ def test_installed_console_script_runs():
     assert "7 DOF" in result.stdout and "inertia_track" in result.stdout
 
 
+def _rubber_modes(directory):
+    """Run `modal --shapes` on the paper's vehicle with the rubber mount; return (modes, shapes) CSVs."""
+    modes, shapes = directory / "modes.csv", directory / "shapes.csv"
+    arguments = [
+        "modal",
+        "--vehicle",
+        str(VEHICLE_FILE),
+        "--mount",
+        str(RUBBER_FILE),
+        "--out",
+        str(modes),
+        "--shapes",
+        str(shapes),
+    ]
+    assert main(arguments) == 0
+    return modes, shapes
+
+
 def test_unknown_mode_in_figure_is_a_clear_error(tmp_path, capsys):
-    shapes = tmp_path / "shapes.csv"
-    assert (
-        main(
-            [
-                "modal",
-                "--vehicle",
-                str(VEHICLE_FILE),
-                "--mount",
-                str(RUBBER_FILE),
-                "--out",
-                str(tmp_path / "m.csv"),
-                "--shapes",
-                str(shapes),
-            ]
-        )
-        == 0
-    )
+    _, shapes = _rubber_modes(tmp_path)
     out = tmp_path / "fig.png"
     code = main(
         [
@@ -100,23 +102,7 @@ def test_table1_refuses_a_mount_file_of_the_wrong_kind(tmp_path, capsys):
 
 
 def test_replicate_refuses_unknown_studies_and_wrong_tables(tmp_path, capsys):
-    shapes, modes = tmp_path / "shapes.csv", tmp_path / "modes.csv"
-    assert (
-        main(
-            [
-                "modal",
-                "--vehicle",
-                str(VEHICLE_FILE),
-                "--mount",
-                str(RUBBER_FILE),
-                "--out",
-                str(modes),
-                "--shapes",
-                str(shapes),
-            ]
-        )
-        == 0
-    )
+    modes, shapes = _rubber_modes(tmp_path)
     out = tmp_path / "rep.csv"
     assert main(["replicate", "--result", f"tabel3={modes}", "--out", str(out)]) == EXIT_BAD_INPUT
     assert "unknown study" in capsys.readouterr().err

@@ -388,6 +388,16 @@ def cmd_replicate(args) -> None:
 # ---- parser ---------------------------------------------------------------------------------------
 
 
+def csv_output(p: argparse.ArgumentParser, help_text: str = "CSV output") -> None:
+    p.add_argument("--out", required=True, help=help_text)
+
+
+def figure_output(p: argparse.ArgumentParser) -> None:
+    """--title and --out for the subcommands that draw a figure."""
+    p.add_argument("--title", default="", help="figure title")
+    p.add_argument("--out", required=True, help="image file (PNG, PDF or SVG by extension)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from hydromount.paper import PAPER_RESULTS_FILE, REPLICATION_NOTES_FILE
 
@@ -408,7 +418,7 @@ def build_parser() -> argparse.ArgumentParser:
         "from the state-space eigenproblem. One row per mode.",
     )
     model_options(p)
-    p.add_argument("--out", required=True, help="CSV: index,mode,fn_hz,zeta_pct,... one row per mode")
+    csv_output(p, "CSV: index,mode,fn_hz,zeta_pct,... one row per mode")
     p.add_argument("--shapes", help="also write the complex mode shapes, one row per (mode, DOF), to this CSV")
     p.set_defaults(run=cmd_modal)
 
@@ -435,7 +445,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="a mount file per model kind (rubber, quasi_linear, fluid, approximate); repeatable",
     )
     p.add_argument("--paper", default=str(PAPER_RESULTS_FILE), help="paper results file (default: %(default)s)")
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_table1)
 
     p = sub.add_parser(
@@ -446,7 +456,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     model_options(p)
     p.add_argument("--paper", default=str(PAPER_RESULTS_FILE), help="paper results file (default: %(default)s)")
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_rubber_damping)
 
     p = sub.add_parser(
@@ -457,8 +467,7 @@ def build_parser() -> argparse.ArgumentParser:
     model_options(p)
     p.add_argument("--shapes", required=True, help="mode-shape CSV from 'hydromount modal --shapes'")
     p.add_argument("--mode", action="append", required=True, help="mode label to draw; repeat for panels")
-    p.add_argument("--title", default="", help="figure title")
-    p.add_argument("--out", required=True, help="image file (PNG, PDF or SVG by extension)")
+    figure_output(p)
     p.set_defaults(run=cmd_modeshape_figure)
 
     def freq_options(p, fmin=1.0, fmax=50.0, step=0.05):
@@ -496,7 +505,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="peak-to-peak excitation [mm]; repeatable (default: 2)",
     )
     p.add_argument("--label", default="", help="model label (fluid/approximate mounts; default: the mount type)")
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_stiffness)
 
     p = sub.add_parser(
@@ -505,7 +514,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Concatenate CSV tables that have identical columns (e.g. per-amplitude sweeps).",
     )
     p.add_argument("tables", nargs="+", help="CSV tables")
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_concat)
 
     p = sub.add_parser(
@@ -519,7 +528,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--freq-hz", type=float, required=True, help="excitation frequency [Hz]")
     p.add_argument("--amplitude-pp-mm", type=float, required=True, help="peak-to-peak displacement [mm]")
     p.add_argument("--label", default="", help="model label in the output (default: the mount type)")
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_waveform)
 
     p = sub.add_parser(
@@ -531,7 +540,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stiffness", required=True, help="dynamic-stiffness CSV, measured or virtual")
     p.add_argument("--freq-min-hz", type=float, default=0.0, help="lowest frequency used (default: all)")
     p.add_argument("--freq-max-hz", type=float, default=float("inf"), help="highest frequency used (default: all)")
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_estimate)
 
     p = sub.add_parser(
@@ -542,8 +551,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--stiffness", required=True, help="CSV from 'hydromount stiffness' (fluid/approximate)")
     p.add_argument("--difference", nargs=2, metavar=("MODEL_A", "MODEL_B"), help="plot A minus B instead")
-    p.add_argument("--title", default="", help="figure title")
-    p.add_argument("--out", required=True, help="image file")
+    figure_output(p)
     p.set_defaults(run=cmd_plot_stiffness)
 
     p = sub.add_parser(
@@ -554,8 +562,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--waveforms", required=True, help="CSV from 'hydromount waveform' (several models may be concatenated)"
     )
-    p.add_argument("--title", default="", help="figure title")
-    p.add_argument("--out", required=True, help="image file")
+    figure_output(p)
     p.set_defaults(run=cmd_plot_waveforms)
 
     p = sub.add_parser(
@@ -580,7 +587,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="FRF type (default: %(default)s)",
     )
     freq_options(p)
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_frf)
 
     p = sub.add_parser(
@@ -597,7 +604,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration-s", type=float, default=20.0, help="record length [s] (default: %(default)s)")
     p.add_argument("--sample-rate-hz", type=float, default=200.0, help="sampling rate [Hz] (default: %(default)s)")
     p.add_argument("--window", default="rectangular", help="rectangular or hann (default: %(default)s)")
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_spectra)
 
     p = sub.add_parser(
@@ -606,8 +613,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="One panel per response/excitation pair in the CSV, one line per mount.",
     )
     p.add_argument("--frf", required=True, help="CSV from 'hydromount frf'")
-    p.add_argument("--title", default="", help="figure title")
-    p.add_argument("--out", required=True, help="image file")
+    figure_output(p)
     p.set_defaults(run=cmd_plot_frf)
 
     p = sub.add_parser(
@@ -615,8 +621,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--spectra", required=True, help="CSV from 'hydromount spectra'")
     p.add_argument("--dof", action="append", help="DOF to plot; repeatable (default: every DOF all mounts share)")
-    p.add_argument("--title", default="", help="figure title")
-    p.add_argument("--out", required=True, help="image file")
+    figure_output(p)
     p.set_defaults(run=cmd_plot_spectra)
 
     p = sub.add_parser(
@@ -638,7 +643,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=str(REPLICATION_NOTES_FILE),
         help="our explanations of differences, by quantity (default: %(default)s; '' for none)",
     )
-    p.add_argument("--out", required=True, help="CSV output")
+    csv_output(p)
     p.set_defaults(run=cmd_replicate)
     return parser
 

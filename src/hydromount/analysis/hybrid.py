@@ -37,10 +37,13 @@ class SwitchingError(RuntimeError):
 class ClearanceModel(ABC):
     """A mount model with a decoupler gap, driven by a prescribed piston motion x(t)."""
 
-    n_states: int
     gap_length: float
     """Length of the gap in the model's gap coordinate [m]."""
     state_names: tuple[str, ...]
+
+    @property
+    def n_states(self) -> int:
+        return len(self.state_names)
 
     @abstractmethod
     def derivative(self, t: float, y: np.ndarray, mode: str, x: float, v: float) -> np.ndarray:

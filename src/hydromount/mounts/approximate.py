@@ -93,7 +93,6 @@ def effective_parameters(
 
 class ApproximateMountModel(ClearanceModel):
     state_names = ("x_ie_m", "v_ie_m_per_s", "x_de_m", "v_de_m_per_s", "F1_N", "work_J", "dissipated_J")
-    n_states = 7
 
     def __init__(self, parameters: EffectiveParameters):
         self.p = parameters

@@ -39,7 +39,6 @@ def vacuum_stage_weight(value: float, threshold: float, blend: float) -> float:
 
 class FluidMountModel(ClearanceModel):
     state_names = ("p1_Pa", "p2_Pa", "q_i_m3_per_s", "q_d_m3_per_s", "V_d_m3", "work_J", "dissipated_J")
-    n_states = 7
 
     def __init__(self, spec: FluidMountSpec):
         self.spec = spec
