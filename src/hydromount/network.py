@@ -73,12 +73,33 @@ class ComplexStiffnessElement:
 
 
 @dataclass(frozen=True)
+class ClearanceElement:
+    """A non-linear two-terminal mount element with internal states (fluid pressures and flows, or
+    the approximate model's m_ie and m_de), between the engine ``a`` and the body ``b``.
+
+    ``model`` is a :class:`~hydromount.analysis.hybrid.ClearanceModel` written for the blocked-base
+    rig; in the vehicle its piston displacement is the mount's compression x = x_b - x_a [m] (the
+    engine moving down onto the body), and its transmitted force F_T [N] pushes the engine up and
+    the body down (Eqs. 13-16; paper_notes.md, A17). ``internal_dof`` is the number of DOFs of its
+    linearisation (the inertia-track and decoupler fluid columns, Table 1's "+2")."""
+
+    name: str
+    symbol: str
+    a: str
+    b: str
+    model: object
+    internal_dof: int
+    owner: str = "mount"
+
+
+@dataclass(frozen=True)
 class MountContribution:
     """What a mount sub-system adds to the network: internal nodes and elements."""
 
     nodes: tuple[Node, ...] = ()
     elements: tuple[VoigtElement, ...] = ()
     complex_elements: tuple[ComplexStiffnessElement, ...] = ()
+    clearance_elements: tuple[ClearanceElement, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -95,6 +116,7 @@ class Network:
     mount_kind: str = ""
     mount_name: str = ""
     complex_elements: tuple[ComplexStiffnessElement, ...] = ()
+    clearance_elements: tuple[ClearanceElement, ...] = ()
     mass_matrix: np.ndarray = field(init=False, repr=False)
     damping_matrix: np.ndarray = field(init=False, repr=False)
     stiffness_matrix: np.ndarray = field(init=False, repr=False)
@@ -108,7 +130,7 @@ class Network:
         mass = np.diag([node.mass_kg for node in self.nodes]).astype(float)
         damping = np.zeros((n, n))
         stiffness = np.zeros((n, n))
-        for element in (*self.elements, *self.complex_elements):
+        for element in (*self.elements, *self.complex_elements, *self.clearance_elements):
             for node in (element.a, element.b):
                 if node != GROUND and node not in index:
                     raise ValueError(f"element {element.name!r} names unknown node {node!r}")
@@ -131,8 +153,23 @@ class Network:
 
     @property
     def n_dof(self) -> int:
-        """Number of mechanical DOFs (one per node)."""
+        """Number of mechanical DOFs of M, C, K (one per node)."""
         return len(self.nodes)
+
+    @property
+    def model_dof(self) -> int:
+        """DOFs of the whole model: the nodes plus the internal DOFs of non-linear mount elements."""
+        return self.n_dof + sum(element.internal_dof for element in self.clearance_elements)
+
+    def require_linear(self, analysis: str) -> None:
+        """Refuse ``analysis`` (modes, FRFs, exact responses) on a model with a non-linear mount,
+        whose force M, C and K do not contain."""
+        if self.clearance_elements:
+            names = ", ".join(element.name for element in self.clearance_elements)
+            raise ValueError(
+                f"{analysis} needs a linear model, but {self.name!r} has the non-linear mount element(s) "
+                f"{names}; use its time response (hydromount vehicle) or its linearisation"
+            )
 
     def index(self, name: str) -> int:
         """Row of node ``name`` in the matrices."""
@@ -181,4 +218,5 @@ def assemble(vehicle: VehicleSpec, mount) -> Network:
         mount_kind=mount.kind,
         mount_name=mount.name,
         complex_elements=contribution.complex_elements,
+        clearance_elements=contribution.clearance_elements,
     )

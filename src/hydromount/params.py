@@ -30,8 +30,9 @@ from hydromount.units import UnitError, to_si
 
 GROUND = "ground"
 """The name of the rigid base node; no mass may take it."""
-MOUNT_NODE_NAMES = ("inertia_track",)
-"""Names of the DOFs mount sub-systems add (m_ie); reserved, so no vehicle mass may take them."""
+MOUNT_NODE_NAMES = ("inertia_track", "decoupler")
+"""Names of the DOFs mount sub-systems add (m_ie; m_de in a linearised non-linear mount); reserved,
+so no vehicle mass may take them."""
 
 
 class ParameterError(ValueError):

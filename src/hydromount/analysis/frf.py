@@ -30,6 +30,7 @@ UNIT_OF_QUANTITY = {"receptance": "m/N", "mobility": "(m/s)/N", "accelerance": "
 
 def dynamic_stiffness_matrix(network: Network, freq_hz: np.ndarray) -> np.ndarray:
     """Z(omega) for every frequency: shape (n_freq, n_dof, n_dof), complex [N/m]."""
+    network.require_linear("a dynamic stiffness matrix")
     omega = 2 * np.pi * np.asarray(freq_hz, dtype=float)
     z = (
         network.stiffness_matrix[None, :, :]

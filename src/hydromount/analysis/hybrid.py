@@ -47,7 +47,10 @@ class ClearanceModel(ABC):
 
     @abstractmethod
     def derivative(self, t: float, y: np.ndarray, mode: str, x: float, v: float) -> np.ndarray:
-        """dy/dt in ``mode`` with the piston at displacement x [m] and velocity v [m/s]."""
+        """dy/dt in ``mode`` with the piston at displacement x [m] and velocity v [m/s].
+
+        The driver passes whatever its ``drive(t)`` returns after ``mode``: the piston's (x, v) on
+        the rig, the engine force (F,) for a vehicle (:mod:`hydromount.analysis.vehicle_time`)."""
 
     @abstractmethod
     def gap(self, y: np.ndarray) -> float:
@@ -86,7 +89,7 @@ class Trajectory:
 
 def simulate(
     model: ClearanceModel,
-    piston: Callable[[float], tuple[float, float]],
+    drive: Callable[[float], tuple[float, ...]],
     t_span: tuple[float, float],
     y0: np.ndarray,
     mode0: str,
@@ -98,7 +101,9 @@ def simulate(
     max_zero_length: int = 20,
 ) -> tuple[np.ndarray, str, Trajectory]:
     """Integrate from ``t_span[0]`` to ``t_span[1]``; returns the final state, its mode, and the
-    samples at ``t_eval`` (which must lie in ``t_span``)."""
+    samples at ``t_eval`` (which must lie in ``t_span``). ``drive(t)`` gives the inputs that
+    :meth:`ClearanceModel.derivative` and :meth:`ClearanceModel.pressing_force` receive after the
+    mode (the piston's x [m], v [m/s] on the rig)."""
     t, t_end = float(t_span[0]), float(t_span[1])
     y, mode = np.array(y0, dtype=float), mode0
     trajectory = Trajectory()
@@ -113,14 +118,19 @@ def simulate(
             trajectory.modes.append(solution_mode)
 
     while t < t_end:
-        events = _events(model, piston, mode)
+        events = _events(model, drive, mode)
         current_mode = mode
 
         def fun(time, state, m=current_mode):
-            x, v = piston(time)
-            return model.derivative(time, state, m, x, v)
+            return model.derivative(time, state, m, *drive(time))
 
-        solution = solve_ivp(fun, (t, t_end), y, method=method, events=events, dense_output=True, rtol=rtol, atol=atol)
+        # The implicit methods' finite-difference Jacobian grows its step without bound for states
+        # nothing depends on (the energy quadratures, a stopped decoupler's flow) until it overflows to
+        # inf, which gives the right zero column; silence that warning, nothing else.
+        with np.errstate(over="ignore"):
+            solution = solve_ivp(
+                fun, (t, t_end), y, method=method, events=events, dense_output=True, rtol=rtol, atol=atol
+            )
         if solution.status == -1:
             raise RuntimeError(f"integration failed at t = {t:.6g} s in mode {mode}: {solution.message}")
         hit = next((k for k, times in enumerate(solution.t_events) if len(times)), None)
@@ -132,7 +142,7 @@ def simulate(
             return solution.y[:, -1], mode, trajectory
         y = solution.y_events[hit][0].copy()
         t = float(t_stop)
-        new_mode = _transition(model, piston, t, y, mode, hit, trajectory)
+        new_mode = _transition(model, drive, t, y, mode, hit, trajectory)
         if new_mode in STOPS:
             y = model.at_stop(y, new_mode)
         elif mode == FREE:
@@ -153,7 +163,7 @@ def simulate(
     return y, mode, trajectory
 
 
-def _events(model: ClearanceModel, piston, mode: str):
+def _events(model: ClearanceModel, drive, mode: str):
     if mode == FREE:
 
         def upper(t, y):
@@ -167,14 +177,13 @@ def _events(model: ClearanceModel, piston, mode: str):
         return [upper, lower]
 
     def release(t, y):
-        x, v = piston(t)
-        return model.pressing_force(t, y, mode, x, v)
+        return model.pressing_force(t, y, mode, *drive(t))
 
     release.terminal, release.direction = True, -1.0
     return [release]
 
 
-def _transition(model, piston, t, y, mode, hit, trajectory) -> str:
+def _transition(model, drive, t, y, mode, hit, trajectory) -> str:
     """The mode after an event in ``mode`` (``y`` is updated in place by an impact)."""
     if mode != FREE:
         return FREE  # the contact force fell through zero: release
@@ -182,5 +191,4 @@ def _transition(model, piston, t, y, mode, hit, trajectory) -> str:
     after, lost = model.impact(y, stop)
     y[:] = after
     trajectory.impact_loss_J += lost
-    x, v = piston(t)
-    return stop if model.pressing_force(t, y, stop, x, v) > 0 else FREE
+    return stop if model.pressing_force(t, y, stop, *drive(t)) > 0 else FREE

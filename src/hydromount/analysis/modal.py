@@ -68,6 +68,7 @@ class ModalResult:
 
 def state_matrix(network: Network) -> np.ndarray:
     """First-order system matrix A of z = [x, x'] (see the module docstring)."""
+    network.require_linear("a state matrix")
     n = network.n_dof
     m_inv_k = np.linalg.solve(network.mass_matrix, network.stiffness_matrix)
     m_inv_c = np.linalg.solve(network.mass_matrix, network.damping_matrix)
@@ -98,6 +99,7 @@ def complex_modes(network: Network) -> ModalResult:
 def undamped_freqs_hz(network: Network) -> np.ndarray:
     """Natural frequencies of the undamped network [Hz] from the generalized eigenproblem
     K phi = omega^2 M phi, ascending (an independent check of the state-space route)."""
+    network.require_linear("modal analysis")
     omega_sq = scipy.linalg.eigh(network.stiffness_matrix, network.mass_matrix, eigvals_only=True)
     return np.sqrt(np.clip(omega_sq, 0.0, None)) / (2 * np.pi)
 

@@ -38,6 +38,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.integrate import quad
 
 from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
 from hydromount.mounts.fluid import _STAGE_BLEND_PA, vacuum_stage_weight
@@ -99,7 +100,9 @@ class ApproximateMountModel(ClearanceModel):
         self.gap_length = parameters.l_ge
 
     def initial_state(self) -> tuple[np.ndarray, str]:
-        return np.array([0.0, 0.0, 0.5 * self.gap_length, 0.0, 0.0, 0.0, 0.0]), FREE
+        """At rest and in equilibrium, like the fluid model: the plate mid-gap and F_1 = F_2 = 0, so
+        x_ie = -l_ge / 2 (x_ie's origin is where k_2 is relaxed with x_de = 0; paper_notes.md, A17)."""
+        return np.array([-0.5 * self.gap_length, 0.0, 0.5 * self.gap_length, 0.0, 0.0, 0.0, 0.0]), FREE
 
     def top_stiffness(self, f1: float) -> float:
         """k_1(F_1) [N/m]: the two-stage top chamber of the fluid model, k_1 / ratio in the vacuum stage."""
@@ -162,6 +165,25 @@ class ApproximateMountModel(ClearanceModel):
 
     def transmitted_force(self, t, y, x, v):
         return self.p.k_r * x + self.p.b_r * v + y[4]
+
+    @property
+    def rubber_stiffness_N_per_m(self) -> float:
+        """k_r, the rubber path's stiffness [N/m]."""
+        return self.p.k_r
+
+    def stored_energy(self, y: np.ndarray, x: float) -> float:
+        """Energy [J] held by the mount at state ``y`` and compression ``x`` [m]: k_r, the top chamber
+        (the integral of F_1 dF_1 / k_1(F_1)), k_2 and the kinetic energy of m_ie and m_de (whose
+        velocity is x_ie' + x_de', Eq. 8b)."""
+        p = self.p
+        top, _ = quad(lambda f: f / self.top_stiffness(f), 0.0, y[4], limit=200, epsabs=0.0, epsrel=1e-12)
+        return (
+            0.5 * p.k_r * x**2
+            + top
+            + 0.5 * p.k_2 * (y[0] + y[2]) ** 2
+            + 0.5 * p.m_ie * y[1] ** 2
+            + 0.5 * p.m_de * (y[1] + y[3]) ** 2
+        )
 
     def state_scale(self, amplitude_m: float) -> np.ndarray:
         energy = (self.p.k_r + self.p.k_1) * amplitude_m**2

@@ -27,11 +27,21 @@ class MountSubsystem(ABC):
         """Nodes and elements this mount adds between ``engine`` and ``body``."""
 
 
-def mount_from_spec(spec) -> MountSubsystem:
-    """Build the mount sub-system that a validated mount spec describes."""
+def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None) -> MountSubsystem:
+    """Build the mount sub-system that a validated mount spec describes. ``nominal_amplitude_pp_m``
+    is the mount amplitude [m, p-p] at which an approximate model evaluates its describing-function
+    b_ie (ignored by the other mounts)."""
+    from hydromount.mounts.nonlinear import ApproximateMount, FluidMount
     from hydromount.mounts.quasi_linear import QuasiLinearMount
     from hydromount.mounts.rubber import RubberMount
     from hydromount.mounts.stiffness_table import StiffnessTableMount
 
-    builders = {"rubber": RubberMount, "quasi_linear": QuasiLinearMount, "dynamic_stiffness_table": StiffnessTableMount}
+    if spec.type == "approximate":
+        return ApproximateMount(spec, nominal_amplitude_pp_m)
+    builders = {
+        "rubber": RubberMount,
+        "quasi_linear": QuasiLinearMount,
+        "dynamic_stiffness_table": StiffnessTableMount,
+        "fluid": FluidMount,
+    }
     return builders[spec.type](spec)

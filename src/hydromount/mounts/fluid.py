@@ -24,6 +24,7 @@ sees a continuous right-hand side. R(q) = R_0 + R_1 |q| (laminar plus turbulent 
 from __future__ import annotations
 
 import numpy as np
+from scipy.integrate import quad
 
 from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
 from hydromount.params import FluidMountSpec
@@ -117,6 +118,25 @@ class FluidMountModel(ClearanceModel):
         volume = s.piston_area * amplitude_m
         energy = (s.k_r + s.piston_area**2 / s.top_compliance) * amplitude_m**2
         return np.array([pressure, pressure, flow, flow, volume, energy, energy])
+
+    @property
+    def rubber_stiffness_N_per_m(self) -> float:
+        """k_r, the rubber path's stiffness [N/m]."""
+        return self.spec.k_r
+
+    def stored_energy(self, y: np.ndarray, x: float) -> float:
+        """Energy [J] held by the mount at state ``y`` and compression ``x`` [m]: the rubber spring, the
+        chambers (top: the integral of p C_1(p) dp, which the vacuum stage makes non-quadratic) and the
+        fluid columns' kinetic energy."""
+        s = self.spec
+        top, _ = quad(lambda p: p * self.top_compliance(p), 0.0, y[0], limit=200, epsabs=0.0, epsrel=1e-12)
+        return (
+            0.5 * s.k_r * x**2
+            + top
+            + 0.5 * s.bottom_compliance * y[1] ** 2
+            + 0.5 * s.track_inertance * y[2] ** 2
+            + 0.5 * s.decoupler_inertance * y[3] ** 2
+        )
 
     def chamber_pressures(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return y[..., 0], y[..., 1]

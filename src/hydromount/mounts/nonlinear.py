@@ -1,0 +1,161 @@
+"""The non-linear hydraulic mounts in the vehicle, Fig. 1(d)-(e): the fluid model (Eqs. 1-6 with the
+vehicle equations 13-16) and the approximate clearance model (Eqs. 7-12), as mount sub-systems.
+
+Each contributes the rubber mass m_r on the engine (Eq. 13: (m_r + m_1) x_1'') and one
+:class:`~hydromount.network.ClearanceElement` that carries the rig model itself, driven by the mount's
+compression x = x_body - x_engine. Nothing of the vehicle is written again here: the same network
+assembly as for the linear mounts, with a non-linear element in the mount slot.
+
+:meth:`linearised_contribution` is the small-amplitude limit as an ordinary linear network (no
+vacuum stage, laminar resistances, the decoupler plate free inside its gap or, fixed, closed), built
+from the spec independently of the rig model; the tests hold the two to each other. In the effective
+variables of Table 5 the fluid model is exactly (paper_notes.md, A17)
+
+    engine --k_1-- B --k_2-- body,   B --[m_de inerter || b_de]-- A --[m_ie inerter || b_ie]-- body,
+
+where A and B are massless nodes (the flows through the decoupler and the inertia track add, so their
+branches are in series) and the inerters make the fluid's inertia act on its motion relative to the
+housing, which moves with the body (Eqs. 13-16 have no housing-acceleration term). With the decoupler
+fixed the decoupler branch is rigid (B = A). The approximate model differs in one place: by Eq. (8b)
+m_de's inertia acts on x_ie + x_de, so its inerter runs from B to the body.
+"""
+
+from __future__ import annotations
+
+from hydromount.mounts.approximate import ApproximateMountModel, EffectiveParameters
+from hydromount.mounts.base import MountSubsystem
+from hydromount.mounts.fluid import FluidMountModel
+from hydromount.network import ClearanceElement, MountContribution, Node, VoigtElement
+from hydromount.params import GROUND, MOUNT_NODE_NAMES, ApproximateMountSpec, FluidMountSpec
+
+TRACK_NODE, DECOUPLER_NODE = MOUNT_NODE_NAMES
+
+
+def _rubber_mass(engine: Node, m_r: float) -> VoigtElement:
+    """m_r rides on the engine (Eq. 13): an inerter from the engine to the ground adds m_r to its mass."""
+    return VoigtElement("mount_rubber_mass", "m_r", engine.name, GROUND, 0.0, 0.0, "mount", inertance_kg=m_r)
+
+
+def _linear_fluid_columns(
+    engine: Node, body: Node, p: EffectiveParameters, fixed: bool, decoupler_inertia_on_track: bool
+) -> MountContribution:
+    """The network of the module docstring for effective parameters ``p``."""
+    track = Node(TRACK_NODE, "Inertia track m_ie", "mount_fluid", 0.0, engine.position_m, owner="mount")
+    elements = [
+        VoigtElement("mount_rubber", "k_r", engine.name, body.name, p.k_r, p.b_r, "mount"),
+        VoigtElement("mount_inertia_track", "b_ie", track.name, body.name, 0.0, p.b_ie, "mount", inertance_kg=p.m_ie),
+    ]
+    nodes = [track]
+    chamber = track
+    if not fixed:
+        chamber = Node(DECOUPLER_NODE, "Decoupler m_de", "mount_fluid", 0.0, engine.position_m, owner="mount")
+        nodes.append(chamber)
+        if decoupler_inertia_on_track:  # fluid model: I_d acts on the decoupler flow alone
+            elements.append(
+                VoigtElement("mount_decoupler", "b_de", chamber.name, track.name, 0.0, p.b_de, "mount", p.m_de)
+            )
+        else:  # approximate model, Eq. (8b): m_de (x_de'' + x_ie'')
+            elements += [
+                VoigtElement("mount_decoupler", "b_de", chamber.name, track.name, 0.0, p.b_de, "mount"),
+                VoigtElement("mount_decoupler_mass", "m_de", chamber.name, body.name, 0.0, 0.0, "mount", p.m_de),
+            ]
+    elements += [
+        VoigtElement("mount_top_chamber", "k_1", engine.name, chamber.name, p.k_1, 0.0, "mount"),
+        VoigtElement("mount_bottom_chamber", "k_2", chamber.name, body.name, p.k_2, 0.0, "mount"),
+    ]
+    return MountContribution(nodes=tuple(nodes), elements=tuple(elements))
+
+
+class _ClearanceMount(MountSubsystem):
+    """Shared by both non-linear mounts: m_r plus the clearance element; DOFs from the linearisation."""
+
+    rubber_mass_kg: float
+
+    def clearance_model(self):
+        raise NotImplementedError
+
+    def linearised_contribution(self, engine: Node, body: Node, coupled: bool = False) -> MountContribution:
+        """The small-amplitude linear network; ``coupled``: with the decoupler held at a stop."""
+        raise NotImplementedError
+
+    def contribution(self, engine: Node, body: Node) -> MountContribution:
+        internal_dof = len(self.linearised_contribution(engine, body).nodes)
+        element = ClearanceElement(
+            "mount_" + self.kind, self.symbol, engine.name, body.name, self.clearance_model(), internal_dof
+        )
+        return MountContribution(elements=(_rubber_mass(engine, self.rubber_mass_kg),), clearance_elements=(element,))
+
+
+class FluidMount(_ClearanceMount):
+    """The "true" non-linear fluid model, Fig. 1(d), Eqs. (1)-(6) and (13)-(16)."""
+
+    kind = "fluid"
+    figure = "1(d)"
+    symbol = "p_1, p_2, q_i, q_d"
+
+    def __init__(self, spec: FluidMountSpec):
+        self.spec = spec
+        self.name = spec.name
+        self.rubber_mass_kg = spec.m_r
+
+    def clearance_model(self) -> FluidMountModel:
+        return FluidMountModel(self.spec)
+
+    def linearised_contribution(self, engine: Node, body: Node, coupled: bool = False) -> MountContribution:
+        from hydromount.mounts.approximate import effective_parameters
+
+        fixed = coupled or self.spec.decoupler == "fixed"
+        linear = _linear_fluid_columns(
+            engine, body, effective_parameters(self.spec), fixed, decoupler_inertia_on_track=True
+        )
+        return MountContribution(linear.nodes, (_rubber_mass(engine, self.rubber_mass_kg), *linear.elements))
+
+
+class ApproximateMount(_ClearanceMount):
+    """The approximate clearance model, Fig. 1(e), Eqs. (7)-(12), with m_r on the engine like the fluid
+    model. A describing-function b_ie is evaluated at the nominal mount amplitude X [m, p-p]
+    (paper_notes.md, A13): in the vehicle that is the mount's deflection, which
+    :func:`hydromount.studies.vehicle_spectra.nominal_mount_amplitude_pp_m` estimates. Without one,
+    b_ie is the laminar value (X -> 0), the limit the linearisation uses."""
+
+    kind = "approximate"
+    figure = "1(e)"
+    symbol = "x_ie, x_de, F_1"
+
+    def __init__(self, spec: ApproximateMountSpec, nominal_amplitude_pp_m: float | None = None):
+        self.spec = spec
+        self.name = spec.name
+        self.rubber_mass_kg = spec.fluid.m_r
+        # None: the small-amplitude limit (laminar b_ie), which is also what the linearisation uses.
+        self.nominal_amplitude_pp_m = 0.0 if nominal_amplitude_pp_m is None else float(nominal_amplitude_pp_m)
+
+    def effective_parameters(self, amplitude_pp_m: float) -> EffectiveParameters:
+        """Table 5 at the nominal amplitude [m, p-p] (0: laminar b_ie, the small-amplitude limit)."""
+        from hydromount.studies.nonlinear_mounts import rig_model
+
+        return rig_model(self.spec, amplitude_pp_m).p
+
+    def clearance_model(self) -> ApproximateMountModel:
+        return ApproximateMountModel(self.effective_parameters(self.nominal_amplitude_pp_m))
+
+    def linearised_contribution(
+        self, engine: Node, body: Node, coupled: bool = False, amplitude_pp_m: float = 0.0
+    ) -> MountContribution:
+        """As for the fluid mount; ``amplitude_pp_m`` evaluates b_ie there (0: laminar)."""
+        p = self.effective_parameters(amplitude_pp_m)
+        linear = _linear_fluid_columns(engine, body, p, fixed=coupled, decoupler_inertia_on_track=False)
+        return MountContribution(linear.nodes, (_rubber_mass(engine, self.rubber_mass_kg), *linear.elements))
+
+
+class LinearisedMount(MountSubsystem):
+    """The small-amplitude linear network of a non-linear mount, as a mount of its own (modes, FRFs
+    and exact time responses of the linearised vehicle)."""
+
+    def __init__(self, mount: _ClearanceMount, **options):
+        self.mount, self.options = mount, options
+        self.kind = mount.kind + "_linearised"
+        self.figure = mount.figure
+        self.name = mount.name + ", linearised"
+
+    def contribution(self, engine: Node, body: Node) -> MountContribution:
+        return self.mount.linearised_contribution(engine, body, **self.options)
