@@ -274,3 +274,181 @@ quasi_linear_estimates:
     k_1: ["344 N/mm", stiffness]
     b_ie: ["2300 N-s/m", damping]
     m_ie: ["37.6 kg", mass]
+fig10_acceleration_spectra:
+  source: Fig. 10 and the text about it
+  # Spectra of the vehicle masses' accelerations (dB re 1 m/s^2), 1000 N at 10 Hz on the engine from
+  # rest, the record and window of Fig. 9. "Forced lines" are the bins within exclude_hz of a
+  # multiple of harmonics_of_hz: the forced response and its super-harmonics, which are not resonances.
+  claims:
+    # "match well": held to 10 dB/decade at most, half of one power of frequency (20 dB/decade, what
+    # separates a mass- from a spring-controlled response); our threshold.
+    - quantity: "Fig. 10 slopes of the acceleration spectra: largest difference, fluid (fixed decoupler) vs quasi-linear"
+      text: "The slopes of the acceleration spectra predicted by both models match well with each other"
+      kind: slope_difference_max
+      model: fluid_fixed
+      reference_model: quasi_linear
+      band_hz: [1.0, 50.0]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.5
+      threshold: 10
+      direction: at_most
+      unit: dB/decade
+    # "capture the basic vehicle resonances ... Recall Table 4": each lightly damped (zeta < 10 %)
+    # Table 4 mode is looked for as a peak within 1 Hz of its f_n (the "around" slack of Figs. 4, 9)
+    # in the spectrum of the vehicle mass that moves most in that mode (tests/test_vehicle_spectra.py
+    # checks the choice against the mode shapes). The heavily damped coupled mode I and pitch (20 %)
+    # have no peak of their own in any model.
+    - quantity: "Fig. 10 vehicle bounce resonance (quasi-linear model), engine spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: quasi_linear, dof: engine}
+      mode: Vehicle bounce
+      band_hz: [0.1, 2.1]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 1.1
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 rear wheel hop resonance (quasi-linear model), rear_wheel spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: quasi_linear, dof: rear_wheel}
+      mode: Rear wheel hop
+      band_hz: [7.7, 9.7]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 8.7
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 front wheel hop resonance (quasi-linear model), front_wheel spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: quasi_linear, dof: front_wheel}
+      mode: Front wheel hop
+      band_hz: [10.2, 12.2]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 11.2
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 out-of-phase coupled mode resonance (quasi-linear model), engine spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: quasi_linear, dof: engine}
+      mode: Coupled mode II (out of phase)
+      band_hz: [15.6, 17.6]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 16.6
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 body bending resonance (quasi-linear model), center_body spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: quasi_linear, dof: center_body}
+      mode: Body bending
+      band_hz: [23.1, 25.1]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 24.1
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 vehicle bounce resonance (fluid model, fixed decoupler), engine spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: fluid_fixed, dof: engine}
+      mode: Vehicle bounce
+      band_hz: [0.1, 2.1]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 1.1
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 rear wheel hop resonance (fluid model, fixed decoupler), rear_wheel spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: fluid_fixed, dof: rear_wheel}
+      mode: Rear wheel hop
+      band_hz: [7.7, 9.7]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 8.7
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 front wheel hop resonance (fluid model, fixed decoupler), front_wheel spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: fluid_fixed, dof: front_wheel}
+      mode: Front wheel hop
+      band_hz: [10.2, 12.2]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 11.2
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 out-of-phase coupled mode resonance (fluid model, fixed decoupler), engine spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: fluid_fixed, dof: engine}
+      mode: Coupled mode II (out of phase)
+      band_hz: [15.6, 17.6]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 16.6
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 body bending resonance (fluid model, fixed decoupler), center_body spectrum: peak frequency"
+      text: "Both models capture the basic vehicle resonances which were predicted by the modal analysis"
+      kind: resonance_peak_frequency
+      select: {model: fluid_fixed, dof: center_body}
+      mode: Body bending
+      band_hz: [23.1, 25.1]
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
+      paper: 24.1
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 dominant peak (quasi-linear model): frequency, the worst of the vehicle masses"
+      text: "The wheel hop resonance around 11 Hz is dominating the dynamic responses"
+      kind: dominant_peak_frequency
+      model: quasi_linear
+      band_hz: [1.0, 50.0]
+      paper: 11
+      tolerance: 1.0
+      unit: Hz
+    - quantity: "Fig. 10 dominant peak (fluid model, fixed decoupler): frequency, the worst of the vehicle masses"
+      text: "The wheel hop resonance around 11 Hz is dominating the dynamic responses"
+      kind: dominant_peak_frequency
+      model: fluid_fixed
+      band_hz: [1.0, 50.0]
+      paper: 11
+      tolerance: 1.0
+      unit: Hz
+    # "its super-harmonics at the multiples of the fundamental frequency are predicted only by the
+    # non-linear fluid (or approximate) model": the 2nd and 3rd harmonic lines stand at least 10 dB
+    # above the quasi-linear spectrum at every mass, and the quasi-linear model's steady state has no
+    # harmonic above 1e-3 of its fundamental (what is left is the start-up transient's leakage); our thresholds.
+    - quantity: "Fig. 10 super-harmonic 2 f_e (20 Hz): level above the quasi-linear spectrum, smallest over the masses"
+      text: "its super-harmonics at the multiples of the fundamental frequency are predicted only by the non-linear fluid (or approximate) model"
+      kind: level_above_reference_min
+      model: fluid_fixed
+      reference_model: quasi_linear
+      freq_hz: 20.0
+      threshold: 10
+      unit: dB
+    - quantity: "Fig. 10 super-harmonic 3 f_e (30 Hz): level above the quasi-linear spectrum, smallest over the masses"
+      text: "its super-harmonics at the multiples of the fundamental frequency are predicted only by the non-linear fluid (or approximate) model"
+      kind: level_above_reference_min
+      model: fluid_fixed
+      reference_model: quasi_linear
+      freq_hz: 30.0
+      threshold: 10
+      unit: dB
+    - quantity: "Fig. 10 super-harmonics of the quasi-linear model: largest steady-state 2nd or 3rd harmonic over the fundamental"
+      text: "its super-harmonics at the multiples of the fundamental frequency are predicted only by the non-linear fluid (or approximate) model"
+      kind: steady_harmonic_max
+      model: quasi_linear
+      orders: [2, 3]
+      threshold: 0.001
+      direction: at_most
+      unit: "-"

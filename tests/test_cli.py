@@ -285,3 +285,73 @@ def test_concat_refuses_tables_with_different_columns(tmp_path, capsys):
     assert "columns differ" in capsys.readouterr().err and not out.exists()
     assert main(["concat", str(a), str(a), "--out", str(out)]) == 0
     assert out.read_text().count("\n") == 3
+
+
+FLUID_FILE = REPO / "params" / "mount_D_fluid.yaml"
+APPROXIMATE_FILE = REPO / "params" / "mount_D_approximate.yaml"
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--mount", str(APPROXIMATE_FILE), "--decoupler", "fixed"], "approximate model's decoupler is always free"),
+        (["--mount", str(QUASI_LINEAR_FILE), "--no-vacuum-stage"], "need a fluid or approximate mount"),
+        (["--mount", str(FLUID_FILE), "--duration-s", "1"], "at least 20 whole periods"),
+        (["--mount", str(FLUID_FILE), "--sample-rate-hz", "155"], "whole number of samples per period"),
+        (["--mount", str(FLUID_FILE), "--force-dof", "gearbox"], "no DOF 'gearbox'"),
+        (["--mount", str(FLUID_FILE), "--rtol", "-1"], "--rtol"),
+        (["--mount", str(FLUID_FILE), "--window", "flat"], "--window"),
+        (["--mount", str(FLUID_FILE), "--nominal-amplitude-pp-mm", "nan"], "--nominal-amplitude-pp-mm"),
+    ],
+)
+def test_vehicle_refuses_bad_options_and_writes_nothing(tmp_path, capsys, extra, message):
+    out = tmp_path / "s.csv"
+    arguments = ["vehicle", "--vehicle", str(VEHICLE_FILE), "--quiet", "--spectra-out", str(out)]
+    assert main([*arguments, *extra]) == EXIT_BAD_INPUT
+    assert message in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_vehicle_refuses_a_dynamic_stiffness_table_and_linear_commands_refuse_non_linear_mounts(tmp_path, capsys):
+    from conftest import quasi_linear_table_mount
+
+    table_mount = quasi_linear_table_mount(tmp_path)
+    out = tmp_path / "s.csv"
+    assert (
+        main(["vehicle", "--vehicle", str(VEHICLE_FILE), "--mount", str(table_mount), "--spectra-out", str(out)]) == 2
+    )
+    assert "no time response" in capsys.readouterr().err
+    for command in (["modal", "--out", str(out)], ["spectra", "--out", str(out)]):
+        mount = ["--mount", str(FLUID_FILE)] if command[0] == "modal" else ["--mount", f"f={FLUID_FILE}"]
+        assert main([command[0], "--vehicle", str(VEHICLE_FILE), *mount, *command[1:]]) == EXIT_BAD_INPUT
+        assert "non-linear mount" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_vehicle_writes_tidy_tables_for_a_linear_mount_and_concat_filters_rows(tmp_path, capsys):
+    import pandas as pd
+
+    paths = {kind: tmp_path / f"{kind}.csv" for kind in ("spectra", "time", "harmonics")}
+    arguments = ["vehicle", "--vehicle", str(VEHICLE_FILE), "--mount", str(QUASI_LINEAR_FILE), "--label", "ql"]
+    arguments += ["--spectra-out", str(paths["spectra"]), "--time-out", str(paths["time"])]
+    assert main([*arguments, "--harmonics-out", str(paths["harmonics"])]) == 0
+    spectra = pd.read_csv(paths["spectra"])
+    assert set(spectra["quantity"]) == {"displacement", "velocity", "acceleration", "transmitted_force"}
+    assert set(spectra["dof"]) == {
+        "engine",
+        "front_body",
+        "front_wheel",
+        "center_body",
+        "rear_body",
+        "rear_wheel",
+        "mount",
+    }
+    assert "inertia_track" not in set(pd.read_csv(paths["time"])["dof"])
+    filtered = tmp_path / "a.csv"
+    assert main(["concat", "--where", "quantity=acceleration", "--out", str(filtered), str(paths["spectra"])]) == 0
+    assert set(pd.read_csv(filtered)["quantity"]) == {"acceleration"}
+    assert main(["concat", "--where", "colour=red", "--out", str(filtered), str(paths["spectra"])]) == 2
+    assert "no such column" in capsys.readouterr().err
+    figure = tmp_path / "f.png"
+    assert main(["plot-vehicle", "--spectra", str(filtered), "--models", "ql,other", "--out", str(figure)]) == 2
+    assert "other" in capsys.readouterr().err and not figure.exists()

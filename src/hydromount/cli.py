@@ -72,6 +72,11 @@ def _lumped_network(vehicle: str, mount: str):
     network = load_network(vehicle, mount)
     if network.complex_elements:
         raise UsageError(f"{mount}: type: a dynamic-stiffness table has no modes or time response; use 'frf'")
+    if network.clearance_elements:
+        raise UsageError(
+            f"{mount}: type: a non-linear mount has no modes, FRFs or exact response; use 'vehicle' for its "
+            "time response and spectra"
+        )
     return network
 
 
@@ -128,7 +133,9 @@ def cmd_check(args) -> None:
     from hydromount.model import load_network
 
     network = load_network(args.vehicle, args.mount)
-    print(f"ok: {network.name}: {network.n_dof} DOF ({', '.join(network.dof_names)})")
+    internal = sum(e.internal_dof for e in network.clearance_elements)
+    extra = f" + {internal} inside the non-linear mount" if internal else ""
+    print(f"ok: {network.name}: {network.model_dof} DOF ({', '.join(network.dof_names)}{extra})")
 
 
 def cmd_table1(args) -> None:
@@ -284,16 +291,12 @@ def cmd_frf(args) -> None:
     write_csv(frf_table(args.vehicle, mounts, pairs, freq_hz, args.quantity), args.out)
 
 
-def cmd_spectra(args) -> None:
+def _force_and_record(args):
+    """The engine force and the record settings of 'spectra' and 'vehicle', checked."""
     from hydromount.analysis.spectra import WINDOWS
     from hydromount.analysis.transient import HarmonicForce
-    from hydromount.io import write_csv
-    from hydromount.studies.responses import SpectrumSettings, displacement_spectra
+    from hydromount.studies.responses import SpectrumSettings
 
-    mounts = _mount_files(args)
-    for mount in mounts.values():
-        _lumped_network(args.vehicle, mount)
-    _check_dofs(args.vehicle, mounts, "--force-dof", [args.force_dof])
     _finite_positive("--duration-s", args.duration_s)
     _finite_positive("--sample-rate-hz", args.sample_rate_hz)
     _finite_positive("--force-freq-hz", args.force_freq_hz)
@@ -310,7 +313,72 @@ def cmd_spectra(args) -> None:
         settings.times_s()
     except ValueError as exc:
         raise UsageError(f"--duration-s/--sample-rate-hz: {exc}") from None
+    return force, settings
+
+
+def cmd_spectra(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.studies.responses import displacement_spectra
+
+    mounts = _mount_files(args)
+    for mount in mounts.values():
+        _lumped_network(args.vehicle, mount)
+    _check_dofs(args.vehicle, mounts, "--force-dof", [args.force_dof])
+    force, settings = _force_and_record(args)
     write_csv(displacement_spectra(args.vehicle, mounts, force, settings), args.out)
+
+
+def cmd_vehicle(args) -> None:
+    from hydromount.analysis.hybrid import SwitchingError
+    from hydromount.io import write_csvs
+    from hydromount.params import load_mount
+    from hydromount.progress import Progress
+    from hydromount.studies.vehicle_spectra import MountVariant, vehicle_tables
+
+    spec = load_mount(args.mount)
+    if spec.type == "dynamic_stiffness_table":
+        raise UsageError(f"{args.mount}: type: a dynamic-stiffness table has no time response")
+    _check_dofs(args.vehicle, {args.label: args.mount}, "--force-dof", [args.force_dof])
+    force, settings = _force_and_record(args)
+    _finite_positive("--rtol", args.rtol)
+    if args.nominal_amplitude_pp_mm is not None:
+        _finite_positive("--nominal-amplitude-pp-mm", args.nominal_amplitude_pp_mm)
+    periods = int(round(args.duration_s * args.force_freq_hz))
+    per_period = args.sample_rate_hz / args.force_freq_hz
+    if periods < args.harmonic_periods or abs(per_period - round(per_period)) > 1e-9:
+        raise UsageError(
+            f"--force-freq-hz/--sample-rate-hz/--duration-s: the steady-state harmonics need at least "
+            f"{args.harmonic_periods} whole periods in the record and a whole number of samples per period; "
+            f"got {periods} periods of {per_period:g} samples"
+        )
+    variant = MountVariant(args.decoupler, not args.no_vacuum_stage, not args.laminar_track)
+    try:
+        variant.apply(spec)
+    except ValueError as exc:
+        raise UsageError(f"{args.mount}: {exc}") from None
+    nominal = None if args.nominal_amplitude_pp_mm is None else args.nominal_amplitude_pp_mm * 1e-3
+    progress = Progress(f"{args.label} ({args.mount})", " s", enabled=not args.quiet)
+    try:
+        time_table, spectra, harmonics = vehicle_tables(
+            args.label,
+            args.vehicle,
+            args.mount,
+            force,
+            settings,
+            variant,
+            nominal,
+            args.rtol,
+            progress,
+            args.harmonic_periods,
+        )
+    except SwitchingError as exc:
+        raise UsageError(f"{args.mount}: {exc}") from None
+    outputs = {args.spectra_out: spectra}
+    if args.time_out:
+        outputs[args.time_out] = time_table
+    if args.harmonics_out:
+        outputs[args.harmonics_out] = harmonics
+    write_csvs(outputs)
 
 
 FRF_COLUMNS = ("response", "excitation", "mount", "quantity", "freq_hz", "mag_db")
@@ -350,6 +418,46 @@ def cmd_plot_spectra(args) -> None:
     _save(fig, args.out)
 
 
+VEHICLE_SPECTRA_COLUMNS = ("model", "dof", "quantity", "freq_hz", "mag_db")
+
+
+def _models(option: str, text: str) -> list[str]:
+    models = [m for m in text.split(",") if m]
+    if not models:
+        raise UsageError(f"{option}: give at least one model label")
+    return models
+
+
+def cmd_plot_vehicle(args) -> None:
+    from hydromount.plots import VEHICLE_QUANTITY_AXIS, vehicle_spectra_figure
+
+    table = _read_csv(args.spectra, VEHICLE_SPECTRA_COLUMNS, "a table from 'hydromount vehicle --spectra-out'")
+    _numeric(table, args.spectra, ("freq_hz", "mag_db"))
+    if args.quantity not in VEHICLE_QUANTITY_AXIS:
+        raise UsageError(f"--quantity: one of {', '.join(VEHICLE_QUANTITY_AXIS)}")
+    try:
+        fig = vehicle_spectra_figure(table, _models("--models", args.models), args.quantity, args.title)
+    except KeyError as exc:
+        raise UsageError(f"{args.spectra}: model: {exc.args[0]}") from None
+    _save(fig, args.out)
+
+
+def cmd_plot_transmitted_force(args) -> None:
+    from hydromount.plots import transmitted_force_figure
+
+    time = _read_csv(args.time, ("model", "t_s", "quantity", "value"), "time histories from 'hydromount vehicle'")
+    spectra = _read_csv(args.spectra, VEHICLE_SPECTRA_COLUMNS, "a table from 'hydromount vehicle --spectra-out'")
+    _numeric(time, args.time, ("t_s", "value"))
+    _numeric(spectra, args.spectra, ("freq_hz", "mag_db"))
+    _finite_positive("--force-freq-hz", args.force_freq_hz)
+    models = _models("--models", args.models)
+    for path, table in ((args.time, time), (args.spectra, spectra)):
+        found = set(table.loc[table["quantity"] == "transmitted_force", "model"])
+        if not set(models) <= found:
+            raise UsageError(f"{path}: model: no transmitted force of {sorted(set(models) - found)}")
+    _save(transmitted_force_figure(time, spectra, models, args.force_freq_hz, title=args.title), args.out)
+
+
 def cmd_concat(args) -> None:
     import pandas as pd
 
@@ -359,7 +467,12 @@ def cmd_concat(args) -> None:
     columns = [list(t.columns) for t in tables]
     if any(c != columns[0] for c in columns):
         raise UsageError(f"{', '.join(args.tables)}: columns differ between the tables")
-    write_csv(pd.concat(tables, ignore_index=True), args.out)
+    table = pd.concat(tables, ignore_index=True)
+    for column, value in args.where:
+        if column not in table.columns:
+            raise UsageError(f"--where {column}=...: no such column; columns are: {', '.join(table.columns)}")
+        table = table[table[column].astype(str) == value]
+    write_csv(table, args.out)
 
 
 def cmd_replicate(args) -> None:
@@ -396,6 +509,18 @@ def figure_output(p: argparse.ArgumentParser) -> None:
     """--title and --out for the subcommands that draw a figure."""
     p.add_argument("--title", default="", help="figure title")
     p.add_argument("--out", required=True, help="image file (PNG, PDF or SVG by extension)")
+
+
+def force_record_options(p: argparse.ArgumentParser) -> None:
+    """The engine force and the record it is turned into a spectrum over (Figs. 9, 10)."""
+    p.add_argument("--force-dof", default="engine", help="DOF the force acts on (default: %(default)s)")
+    p.add_argument("--force-amplitude-n", type=float, default=1000.0, help="force amplitude [N] (default: %(default)s)")
+    p.add_argument("--force-freq-hz", type=float, default=10.0, help="force frequency [Hz] (default: %(default)s)")
+    p.add_argument("--duration-s", type=float, default=20.0, help="record length [s] (default: %(default)s)")
+    p.add_argument("--sample-rate-hz", type=float, default=200.0, help="sampling rate [Hz] (default: %(default)s)")
+    p.add_argument(
+        "--window", default="end_taper", help="end_taper (Fig. 9), rectangular or hann (default: %(default)s)"
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -514,6 +639,14 @@ def build_parser() -> argparse.ArgumentParser:
         description="Concatenate CSV tables that have identical columns (e.g. per-amplitude sweeps).",
     )
     p.add_argument("tables", nargs="+", help="CSV tables")
+    p.add_argument(
+        "--where",
+        action="append",
+        type=_key_value,
+        default=[],
+        metavar="COLUMN=VALUE",
+        help="keep only the rows whose COLUMN equals VALUE; repeatable (all must hold)",
+    )
     csv_output(p)
     p.set_defaults(run=cmd_concat)
 
@@ -598,14 +731,37 @@ def build_parser() -> argparse.ArgumentParser:
         "record. Tidy CSV: mount,dof,freq_hz,amplitude_m,mag_db (dB re 1 mm).",
     )
     mount_list(p)
-    p.add_argument("--force-dof", default="engine", help="DOF the force acts on (default: %(default)s)")
-    p.add_argument("--force-amplitude-n", type=float, default=1000.0, help="force amplitude [N] (default: %(default)s)")
-    p.add_argument("--force-freq-hz", type=float, default=10.0, help="force frequency [Hz] (default: %(default)s)")
-    p.add_argument("--duration-s", type=float, default=20.0, help="record length [s] (default: %(default)s)")
-    p.add_argument("--sample-rate-hz", type=float, default=200.0, help="sampling rate [Hz] (default: %(default)s)")
-    p.add_argument("--window", default="rectangular", help="rectangular or hann (default: %(default)s)")
+    force_record_options(p)
     csv_output(p)
     p.set_defaults(run=cmd_spectra)
+
+    p = sub.add_parser(
+        "vehicle",
+        help="time response and spectra of the vehicle under the engine force, any mount (Figs. 9, 10)",
+        description="The vehicle from rest under F(t) = F0 sin(2 pi f t) on --force-dof: exact for a linear "
+        "mount, event-driven time integration for a fluid or approximate mount (Eqs. 13-16). Writes tidy "
+        "spectra (model,dof,quantity,freq_hz,amplitude,unit,mag_db; dB re 1 mm, 1 m/s, 1 m/s^2, 1 N), and "
+        "optionally the time histories and the steady-state harmonics n f (last --harmonic-periods periods).",
+    )
+    model_options(p)
+    p.add_argument("--label", default="vehicle", help="model label in the outputs (default: %(default)s)")
+    force_record_options(p)
+    p.add_argument("--decoupler", choices=("free", "fixed"), help="fluid mount: override the file's decoupler")
+    p.add_argument("--no-vacuum-stage", action="store_true", help="fluid/approximate: one-stage top chamber")
+    p.add_argument("--laminar-track", action="store_true", help="fluid/approximate: no turbulent track loss R_i1")
+    p.add_argument(
+        "--nominal-amplitude-pp-mm",
+        type=float,
+        help="approximate mount: the amplitude at which b_ie is evaluated (default: the mount's deflection "
+        "in the vehicle with the coupled linear mount, found by iteration)",
+    )
+    p.add_argument("--rtol", type=float, default=1e-8, help="integrator tolerance (default: %(default)s)")
+    p.add_argument("--harmonic-periods", type=int, default=20, help="periods for the harmonics (default: %(default)s)")
+    p.add_argument("--quiet", action="store_true", help="no progress line on stderr")
+    p.add_argument("--spectra-out", required=True, help="CSV of the spectra")
+    p.add_argument("--time-out", help="CSV of the time histories (model,t_s,dof,quantity,unit,value)")
+    p.add_argument("--harmonics-out", help="CSV of the steady-state harmonics")
+    p.set_defaults(run=cmd_vehicle)
 
     p = sub.add_parser(
         "plot-frf",
@@ -623,6 +779,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dof", action="append", help="DOF to plot; repeatable (default: every DOF all mounts share)")
     figure_output(p)
     p.set_defaults(run=cmd_plot_spectra)
+
+    p = sub.add_parser(
+        "plot-vehicle",
+        help="plot vehicle spectra of several models (Fig. 10)",
+        description="One panel per vehicle mass, one line per model, from 'hydromount vehicle' spectra.",
+    )
+    p.add_argument("--spectra", required=True, help="CSV from 'hydromount vehicle --spectra-out' (concatenated)")
+    p.add_argument("--models", required=True, help="comma-separated model labels, first the reference")
+    p.add_argument("--quantity", default="acceleration", help="acceleration, velocity, displacement")
+    figure_output(p)
+    p.set_defaults(run=cmd_plot_vehicle)
+
+    p = sub.add_parser(
+        "plot-transmitted-force",
+        help="plot the transmitted force F_T in time and frequency (Eq. 15)",
+        description="The last periods of F_T and its spectrum, one line per model.",
+    )
+    p.add_argument("--time", required=True, help="time histories from 'hydromount vehicle --time-out'")
+    p.add_argument("--spectra", required=True, help="spectra from 'hydromount vehicle --spectra-out'")
+    p.add_argument("--models", required=True, help="comma-separated model labels")
+    p.add_argument("--force-freq-hz", type=float, default=10.0, help="forcing frequency [Hz] (default: %(default)s)")
+    figure_output(p)
+    p.set_defaults(run=cmd_plot_transmitted_force)
 
     p = sub.add_parser(
         "replicate",

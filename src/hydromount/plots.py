@@ -309,3 +309,94 @@ def waveform_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
         fig.suptitle(title)
     fig.tight_layout()
     return fig
+
+
+# Fig. 10's key: "—" quasi-linear, "- - -" non-linear fluid model with fixed decoupler.
+VEHICLE_MODEL_STYLES = {
+    "quasi_linear": {"color": "black", "ls": "-", "lw": 1.0, "label": "quasi-linear"},
+    "fluid_fixed": {"color": "#c0392b", "ls": "--", "lw": 1.0, "label": "fluid, fixed decoupler"},
+    "fluid_free": {"color": "#1f5fa8", "ls": "--", "lw": 1.0, "label": "fluid, free decoupler"},
+    "approximate": {"color": "#27ae60", "ls": ":", "lw": 1.3, "label": "approximate"},
+    "approximate_flow_law": {"color": "#8e44ad", "ls": "-.", "lw": 1.0, "label": "approximate, R_i(q) law"},
+}
+VEHICLE_QUANTITY_AXIS = {
+    "acceleration": "dB re 1 m/s²",
+    "displacement": "dB re 1 mm",
+    "velocity": "dB re 1 m/s",
+    "transmitted_force": "dB re 1 N",
+}
+
+
+def vehicle_spectra_figure(
+    table: pd.DataFrame, models: list[str], quantity: str = "acceleration", title: str = "", freq_max_hz: float = 50.0
+) -> plt.Figure:
+    """One panel per vehicle mass (and one for F_T if ``quantity`` is the transmitted force), one
+    line per model, from the tidy table of 'hydromount vehicle' (Fig. 10)."""
+    apply_style()
+    rows = table[(table["quantity"] == quantity) & table["model"].isin(models)]
+    missing = [m for m in models if m not in set(rows["model"])]
+    if missing:
+        raise KeyError(f"no {quantity} spectra of model(s) {missing}; models are: {sorted(set(table['model']))}")
+    dofs = list(dict.fromkeys(rows["dof"]))
+    columns = 2 if len(dofs) > 1 else 1
+    rows_count = int(np.ceil(len(dofs) / columns))
+    fig, axes = plt.subplots(
+        rows_count, columns, figsize=(9.0 if columns == 2 else 6.0, 2.3 * rows_count + 0.4), squeeze=False, sharex=True
+    )
+    for ax, dof in zip(axes.flat, dofs, strict=False):
+        for model in models:
+            curve = rows[(rows["model"] == model) & (rows["dof"] == dof)]
+            curve = curve[(curve["freq_hz"] > 0) & (curve["freq_hz"] <= freq_max_hz)]
+            style = dict(VEHICLE_MODEL_STYLES.get(model, {"ls": "-", "lw": 1.0, "label": model}))
+            ax.plot(curve["freq_hz"], curve["mag_db"], **style)
+        ax.set_title("transmitted force F_T" if dof == "mount" else dof.replace("_", " "))
+        ax.set_ylabel(VEHICLE_QUANTITY_AXIS[quantity])
+        top = rows.loc[(rows["dof"] == dof) & (rows["freq_hz"] <= freq_max_hz), "mag_db"].max()
+        ax.set_ylim(top - 120.0, top + 10.0)
+        ax.grid(True, color="0.9", lw=0.5)
+    for ax in axes.flat[len(dofs) :]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("frequency [Hz]")
+    axes.flat[0].legend(loc="lower left", frameon=False, fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def transmitted_force_figure(
+    time: pd.DataFrame,
+    spectra: pd.DataFrame,
+    models: list[str],
+    force_freq_hz: float,
+    periods: int = 3,
+    title: str = "",
+) -> plt.Figure:
+    """F_T (Eq. 15) of each model: the last ``periods`` forcing periods of the record, and its spectrum."""
+    apply_style()
+    fig, (ax_time, ax_freq) = plt.subplots(1, 2, figsize=(10.0, 3.4))
+    force_time = time[(time["quantity"] == "transmitted_force") & time["model"].isin(models)]
+    force_spectra = spectra[(spectra["quantity"] == "transmitted_force") & spectra["model"].isin(models)]
+    for model in models:
+        style = dict(VEHICLE_MODEL_STYLES.get(model, {"ls": "-", "lw": 1.0, "label": model}))
+        record = force_time[force_time["model"] == model]
+        t_end = record["t_s"].max()
+        spacing = np.diff(np.sort(record["t_s"].unique())[:2])[0]
+        window = record[record["t_s"] >= t_end - periods / force_freq_hz + spacing / 2]
+        ax_time.plot(window["t_s"], window["value"] * 1e-3, **style)
+        curve = force_spectra[(force_spectra["model"] == model) & (force_spectra["freq_hz"] <= 50.0)]
+        ax_freq.plot(curve["freq_hz"], curve["mag_db"], **style)
+    ax_time.set_xlabel("time [s]")
+    ax_time.set_ylabel("F_T [kN]")
+    ax_time.set_title(f"last {periods} periods of the record")
+    ax_freq.set_xlabel("frequency [Hz]")
+    ax_freq.set_ylabel("dB re 1 N")
+    ax_freq.set_title("spectrum")
+    for ax in (ax_time, ax_freq):
+        ax.grid(True, color="0.9", lw=0.5)
+    ax_freq.legend(loc="lower left", frameon=False, fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig

@@ -130,6 +130,12 @@ def stiffness_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
     return claim_rows(study, paper, table, stiffness_claim_value)
 
 
+def vehicle_spectrum_rows(study: str, paper: dict, spectra: pd.DataFrame, harmonics: pd.DataFrame) -> list[dict]:
+    from hydromount.studies.claims import vehicle_claim_value
+
+    return claim_rows(study, paper, spectra, lambda claim, _: vehicle_claim_value(claim, spectra, harmonics))
+
+
 def estimate_rows(study: str, paper: dict, table: pd.DataFrame) -> list[dict]:
     """Quasi-linear parameters estimated from a model's virtual measurement vs mount D's printed ones."""
     from hydromount.units import to_si
@@ -164,6 +170,8 @@ REQUIRED_COLUMNS = {
     "fig7_waveforms": ("model", "phase", "quantity", "value", "decoupler"),
     "fig8_dynamic_stiffness": ("model", "amplitude_pp_mm", "freq_hz", "magnitude_N_per_m", "loss_angle_deg"),
     "quasi_linear_estimates": ("model", "amplitude_pp_mm", "k_r", "b_r", "k_1", "b_ie", "m_ie"),
+    "fig10_acceleration_spectra": ("model", "dof", "quantity", "freq_hz", "mag_db"),
+    "fig10_harmonics": ("model", "dof", "quantity", "order", "relative_to_fundamental"),
 }
 
 # Paper study -> (builder, the result tables it reads). Each builder is called as
@@ -178,6 +186,7 @@ ROW_BUILDERS: dict[str, tuple[Callable[..., list[dict]], tuple[str, ...]]] = {
     "fig7_waveforms": (waveform_rows, ("fig7_waveforms",)),
     "fig8_dynamic_stiffness": (stiffness_rows, ("fig8_dynamic_stiffness",)),
     "quasi_linear_estimates": (estimate_rows, ("quasi_linear_estimates",)),
+    "fig10_acceleration_spectra": (vehicle_spectrum_rows, ("fig10_acceleration_spectra", "fig10_harmonics")),
 }
 
 

@@ -144,3 +144,93 @@ def stiffness_claim_value(claim: dict, table: pd.DataFrame) -> float:
 
         return magnitude(claim["large"]) / magnitude(claim["small"])
     raise ValueError(f"unknown stiffness claim kind {kind!r}")
+
+
+# ---- Fig. 10: vehicle spectra with the non-linear mount -----------------------------------------
+
+
+def _vehicle_curves(spectra: pd.DataFrame, model: str, quantity: str = "acceleration") -> dict[str, pd.DataFrame]:
+    """Spectrum of every vehicle mass (not the mount's force) of ``model``, by DOF."""
+    rows = spectra[(spectra["model"] == model) & (spectra["quantity"] == quantity) & (spectra["dof"] != "mount")]
+    if rows.empty:
+        raise KeyError(f"no {quantity} spectra of model {model!r}")
+    return {dof: curve.sort_values("freq_hz") for dof, curve in rows.groupby("dof", sort=False)}
+
+
+def _away_from_harmonics(freq_hz: np.ndarray, claim: dict) -> np.ndarray:
+    """Bins farther than ``exclude_hz`` from every multiple of ``harmonics_of_hz`` (the forced lines)."""
+    base, width = claim["harmonics_of_hz"], claim["exclude_hz"]
+    return np.abs(freq_hz - base * np.round(freq_hz / base)) > width
+
+
+def _band(curve: pd.DataFrame, band_hz) -> pd.DataFrame:
+    return curve[(curve["freq_hz"] >= band_hz[0]) & (curve["freq_hz"] <= band_hz[1])]
+
+
+def spectral_slope_db_per_decade(curve: pd.DataFrame, claim: dict) -> float:
+    """Least-squares slope of mag_db against log10(f) over the band, off the forced lines [dB/decade]."""
+    curve = _band(curve, claim["band_hz"])
+    keep = _away_from_harmonics(curve["freq_hz"].to_numpy(), claim)
+    return float(np.polyfit(np.log10(curve["freq_hz"].to_numpy()[keep]), curve["mag_db"].to_numpy()[keep], 1)[0])
+
+
+def resonance_peak_hz(curve: pd.DataFrame, claim: dict) -> float:
+    """The frequency of the highest bin in the band off the forced lines, if it is a local maximum
+    (a resonance peak); NaN if the highest bin is at the band's edge (no peak of its own there)."""
+    curve = _band(curve, claim["band_hz"])
+    freq, level = curve["freq_hz"].to_numpy(), curve["mag_db"].to_numpy()
+    keep = _away_from_harmonics(freq, claim)
+    freq, level = freq[keep], level[keep]
+    k = int(np.argmax(level))
+    if k in (0, len(level) - 1) or not (level[k] > level[k - 1] and level[k] > level[k + 1]):
+        return float("nan")
+    return float(freq[k])
+
+
+def vehicle_claim_value(claim: dict, spectra: pd.DataFrame, harmonics: pd.DataFrame) -> float:
+    """Fig. 10 claims, on the acceleration spectra of the vehicle masses (``spectra``) and the
+    steady-state harmonics (``harmonics``, :func:`hydromount.studies.vehicle_spectra.steady_harmonics`):
+
+    * ``slope_difference_max``: the largest |slope of ``model`` - slope of ``reference_model``| over
+      the masses [dB/decade] (:func:`spectral_slope_db_per_decade`);
+    * ``resonance_peak_frequency``: :func:`resonance_peak_hz` of ``select: {model, dof}``;
+    * ``dominant_peak_frequency``: the frequency of each mass's highest bin in the band, the one
+      farthest from ``paper`` among the masses (the worst case);
+    * ``level_above_reference_min``: the smallest level difference ``model`` - ``reference_model`` at
+      ``freq_hz`` over the masses [dB];
+    * ``steady_harmonic_max``: the largest steady-state harmonic of ``orders`` relative to the
+      fundamental, over the masses, for ``model`` [-].
+    """
+    kind = claim["kind"]
+    if kind == "slope_difference_max":
+        model, reference = _vehicle_curves(spectra, claim["model"]), _vehicle_curves(spectra, claim["reference_model"])
+        return max(
+            abs(spectral_slope_db_per_decade(model[dof], claim) - spectral_slope_db_per_decade(reference[dof], claim))
+            for dof in reference
+        )
+    if kind == "resonance_peak_frequency":
+        return resonance_peak_hz(_vehicle_curves(spectra, claim["select"]["model"])[claim["select"]["dof"]], claim)
+    if kind == "dominant_peak_frequency":
+        peaks = []
+        for curve in _vehicle_curves(spectra, claim["model"]).values():
+            curve = _band(curve, claim["band_hz"])
+            peaks.append(float(curve["freq_hz"].to_numpy()[np.argmax(curve["mag_db"].to_numpy())]))
+        return max(peaks, key=lambda f: abs(f - claim["paper"]))
+    if kind == "level_above_reference_min":
+        model, reference = _vehicle_curves(spectra, claim["model"]), _vehicle_curves(spectra, claim["reference_model"])
+
+        def level(curve):
+            return float(np.interp(claim["freq_hz"], curve["freq_hz"], curve["mag_db"]))
+
+        return min(level(model[dof]) - level(reference[dof]) for dof in reference)
+    if kind == "steady_harmonic_max":
+        rows = harmonics[
+            (harmonics["model"] == claim["model"])
+            & (harmonics["quantity"] == "acceleration")
+            & (harmonics["dof"] != "mount")
+            & harmonics["order"].isin(claim["orders"])
+        ]
+        if rows.empty:
+            raise KeyError(f"no steady-state harmonics of model {claim['model']!r}")
+        return float(rows["relative_to_fundamental"].max())
+    raise ValueError(f"unknown vehicle spectrum claim kind {kind!r}")

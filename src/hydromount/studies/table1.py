@@ -30,10 +30,11 @@ def table1_models(paper_rows: list[dict], vehicle_file: Path | str, mount_files:
         }
         if kind in mount_files:
             network = load_network(vehicle_file, mount_files[kind])
+            vehicle_dof = sum(n.owner == "vehicle" for n in network.nodes)
             row.update(
-                dof=network.n_dof,
-                vehicle_dof=sum(n.owner == "vehicle" for n in network.nodes),
-                mount_dof=sum(n.owner == "mount" for n in network.nodes),
+                dof=network.model_dof,
+                vehicle_dof=vehicle_dof,
+                mount_dof=network.model_dof - vehicle_dof,
                 status="built",
             )
         else:

@@ -1,0 +1,238 @@
+"""The vehicle under the engine force with any mount, linear or non-linear (Fig. 10): time histories,
+spectra, transmitted force, and the harmonics the non-linear mounts add.
+
+Every run starts at rest, with the record, sampling and window of Fig. 9 (:class:`SpectrumSettings`,
+paper_notes.md, A9). Accelerations are in dB re 1 m/s^2, displacements re 1 mm, forces re 1 N.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hydromount.analysis.frf import receptance, to_db
+from hydromount.analysis.spectra import amplitude_spectrum
+from hydromount.analysis.transient import HarmonicForce
+from hydromount.analysis.vehicle_time import VehicleTimeResponse, time_response
+from hydromount.mounts import mount_from_spec
+from hydromount.mounts.nonlinear import LinearisedMount
+from hydromount.network import Network, assemble
+from hydromount.params import ApproximateMountSpec, FluidMountSpec, load_mount, load_vehicle
+from hydromount.studies.responses import SpectrumSettings
+
+QUANTITIES = {
+    # quantity: (unit, dB reference)
+    "displacement": ("m", 1e-3),
+    "velocity": ("m/s", 1.0),
+    "acceleration": ("m/s^2", 1.0),
+    "transmitted_force": ("N", 1.0),
+}
+MOUNT_SIGNAL = "mount"
+"""The ``dof`` value of the transmitted force F_T, which belongs to the mount, not to a mass."""
+
+
+@dataclass(frozen=True)
+class MountVariant:
+    """Changes to a non-linear mount's spec for one run: the decoupler (``free``/``fixed``), and the
+    non-linearities switched off one at a time (paper_notes.md, A18)."""
+
+    decoupler: str | None = None
+    vacuum_stage: bool = True
+    turbulent_track: bool = True
+
+    def apply(self, spec):
+        fluid = spec.fluid if isinstance(spec, ApproximateMountSpec) else spec
+        if not isinstance(fluid, FluidMountSpec):
+            if self != MountVariant():
+                raise ValueError(f"{spec.name}: decoupler and non-linearity switches need a fluid or approximate mount")
+            return spec
+        update = {}
+        if self.decoupler is not None:
+            if isinstance(spec, ApproximateMountSpec):
+                raise ValueError(f"{spec.name}: the approximate model's decoupler is always free")
+            update["decoupler"] = self.decoupler
+        if not self.vacuum_stage:
+            update["vacuum_compliance_ratio"] = 1.0
+        if not self.turbulent_track:
+            update["track_turbulent_resistance"] = 0.0
+        fluid = fluid.model_copy(update=update)
+        return spec.model_copy(update={"fluid": fluid}) if isinstance(spec, ApproximateMountSpec) else fluid
+
+
+def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce, iterations: int = 20) -> float:
+    """The mount's steady deflection [m, p-p] at the forcing frequency, for an approximate model whose
+    describing-function b_ie depends on it (paper_notes.md, A18): the fixed point X = X(b_ie(X)) of
+    the vehicle with the approximate mount's coupled linear network (decoupler at a stop, b_ie at X).
+    Converges in a few steps because b_ie grows with X and X falls with b_ie."""
+    if not isinstance(spec, ApproximateMountSpec) or spec.track_resistance == "flow_dependent":
+        return 0.0
+    mount = mount_from_spec(spec)
+    amplitude = 0.0
+    for _ in range(iterations):
+        network = assemble(vehicle, LinearisedMount(mount, coupled=True, amplitude_pp_m=amplitude))
+        h = receptance(network, [force.freq_hz], excitation=force.dof)[0, :, 0]
+        slot = vehicle.mount_slot
+        new = 2 * force.amplitude_N * abs(h[network.index(slot.body)] - h[network.index(slot.engine)])
+        if abs(new - amplitude) <= 1e-9 * new:
+            return float(new)
+        amplitude = new
+    return float(amplitude)
+
+
+def build_vehicle(
+    vehicle_file: Path | str,
+    mount_file: Path | str,
+    force: HarmonicForce,
+    variant: MountVariant = MountVariant(),
+    nominal_amplitude_pp_m: float | None = None,
+) -> Network:
+    """The vehicle with the mount of ``mount_file`` (changed by ``variant``) in its mount slot. An
+    approximate model's nominal amplitude defaults to :func:`nominal_mount_amplitude_pp_m`."""
+    vehicle = load_vehicle(vehicle_file)
+    spec = variant.apply(load_mount(mount_file))
+    if nominal_amplitude_pp_m is None:
+        nominal_amplitude_pp_m = nominal_mount_amplitude_pp_m(vehicle, spec, force)
+    return assemble(vehicle, mount_from_spec(spec, nominal_amplitude_pp_m))
+
+
+def linearised_vehicle(vehicle_file: Path | str, mount_file: Path | str, variant: MountVariant = MountVariant()):
+    """The vehicle with a non-linear mount's small-amplitude linear network (modes, exact responses)."""
+    vehicle = load_vehicle(vehicle_file)
+    return assemble(vehicle, LinearisedMount(mount_from_spec(variant.apply(load_mount(mount_file)))))
+
+
+def run_vehicle(
+    network: Network,
+    force: HarmonicForce,
+    settings: SpectrumSettings,
+    rtol: float = 1e-8,
+    progress: Callable[[float, float], None] | None = None,
+) -> VehicleTimeResponse:
+    """The time response over the settings' record (exact, or integrated for a non-linear mount)."""
+    if network.clearance_elements:
+        return time_response(network, force, settings.times_s(), rtol=rtol, progress=progress)
+    return time_response(network, force, settings.times_s())
+
+
+def _vehicle_dofs(network: Network) -> list[int]:
+    return [k for k, node in enumerate(network.nodes) if node.owner == "vehicle"]
+
+
+def time_table(label: str, network: Network, response: VehicleTimeResponse) -> pd.DataFrame:
+    """Tidy time histories: model, t_s, dof, quantity, unit, value (vehicle masses and F_T)."""
+    frames = []
+    for k in _vehicle_dofs(network):
+        for quantity, values in (
+            ("displacement", response.displacement_m[:, k]),
+            ("velocity", response.velocity_m_per_s[:, k]),
+            ("acceleration", response.acceleration_m_per_s2[:, k]),
+        ):
+            frames.append(_time_frame(label, response.t_s, network.dof_names[k], quantity, values))
+    frames.append(_time_frame(label, response.t_s, MOUNT_SIGNAL, "transmitted_force", response.transmitted_force_N))
+    return pd.concat(frames, ignore_index=True)
+
+
+def _time_frame(label, t_s, dof, quantity, values) -> pd.DataFrame:
+    return pd.DataFrame(
+        {"model": label, "t_s": t_s, "dof": dof, "quantity": quantity, "unit": QUANTITIES[quantity][0], "value": values}
+    )
+
+
+def spectra_table(label: str, network: Network, response: VehicleTimeResponse, settings: SpectrumSettings):
+    """Tidy amplitude spectra of the same signals: model, dof, quantity, freq_hz, amplitude, unit,
+    mag_db (re 1 mm, 1 m/s, 1 m/s^2 or 1 N)."""
+    frames = []
+    signals = [
+        (network.dof_names[k], q, getattr(response, attr)[:, k])
+        for k in _vehicle_dofs(network)
+        for q, attr in (
+            ("displacement", "displacement_m"),
+            ("velocity", "velocity_m_per_s"),
+            ("acceleration", "acceleration_m_per_s2"),
+        )
+    ]
+    signals.append((MOUNT_SIGNAL, "transmitted_force", response.transmitted_force_N))
+    for dof, quantity, values in signals:
+        freq_hz, amplitude = amplitude_spectrum(values, settings.sample_rate_hz, settings.window)
+        unit, reference = QUANTITIES[quantity]
+        frames.append(
+            pd.DataFrame(
+                {
+                    "model": label,
+                    "dof": dof,
+                    "quantity": quantity,
+                    "freq_hz": freq_hz,
+                    "amplitude": amplitude,
+                    "unit": unit,
+                    "mag_db": to_db(amplitude, reference),
+                }
+            )
+        )
+    return pd.concat(frames, ignore_index=True)
+
+
+def steady_harmonics(
+    response: VehicleTimeResponse, network: Network, force: HarmonicForce, periods: int = 20, orders: int = 5
+) -> pd.DataFrame:
+    """Amplitudes of the forcing frequency's harmonics n f_e (n = 1..orders) in the last ``periods``
+    whole periods of the record (rectangular window, so a periodic steady state reads exactly):
+    dof, quantity, order, freq_hz, amplitude, relative_to_fundamental. The start-up transient has
+    decayed there to a few per cent at most (the slowest mode, 1.1 Hz at 2.6 %), and it is not
+    periodic in the window, so what remains of it spreads thinly instead of landing on n f_e."""
+    dt = response.t_s[1] - response.t_s[0]
+    per_period = 1.0 / (force.freq_hz * dt)
+    if abs(per_period - round(per_period)) > 1e-9:
+        raise ValueError(f"the sample rate must hold a whole number of samples per period, got {per_period:g}")
+    count = int(round(per_period)) * periods
+    if count > len(response.t_s):
+        raise ValueError(f"the record holds fewer than {periods} periods")
+    rows = []
+    signals = [
+        (network.dof_names[k], "acceleration", response.acceleration_m_per_s2[-count:, k])
+        for k in _vehicle_dofs(network)
+    ]
+    signals.append((MOUNT_SIGNAL, "transmitted_force", response.transmitted_force_N[-count:]))
+    for dof, quantity, values in signals:
+        spectrum = np.fft.rfft(values) / count * 2
+        fundamental = abs(spectrum[periods])
+        for order in range(1, orders + 1):
+            amplitude = abs(spectrum[order * periods])
+            rows.append(
+                {
+                    "dof": dof,
+                    "quantity": quantity,
+                    "order": order,
+                    "freq_hz": order * force.freq_hz,
+                    "amplitude": amplitude,
+                    "unit": QUANTITIES[quantity][0],
+                    "relative_to_fundamental": amplitude / fundamental,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def vehicle_tables(
+    label: str,
+    vehicle_file: Path | str,
+    mount_file: Path | str,
+    force: HarmonicForce,
+    settings: SpectrumSettings,
+    variant: MountVariant = MountVariant(),
+    nominal_amplitude_pp_m: float | None = None,
+    rtol: float = 1e-8,
+    progress: Callable[[float, float], None] | None = None,
+    harmonic_periods: int = 20,
+) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """One run of the vehicle: (time histories, spectra, steady-state harmonics) as tidy tables,
+    each with a ``model`` column holding ``label``."""
+    network = build_vehicle(vehicle_file, mount_file, force, variant, nominal_amplitude_pp_m)
+    response = run_vehicle(network, force, settings, rtol, progress)
+    harmonics = steady_harmonics(response, network, force, harmonic_periods)
+    harmonics.insert(0, "model", label)
+    harmonics["energy_balance_error"] = response.energy_balance_error
+    harmonics["decoupler_switches"] = response.switches
+    return time_table(label, network, response), spectra_table(label, network, response, settings), harmonics
