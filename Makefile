@@ -14,7 +14,7 @@ all: $(STAMP)
 	$(BIN)/snakemake --cores 1 --report results/report.html
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -n 2
+	$(BIN)/python -m pytest -n 2 --dist loadgroup
 
 install: $(STAMP)
 

@@ -48,6 +48,13 @@ rule all:
         "figures/fig4_accelerance.png",
         "results/fig9_displacement_spectra.csv",
         "figures/fig9_displacement_spectra.png",
+        "results/fig10_acceleration_spectra.csv",
+        "results/fig10_transmitted_force_spectra.csv",
+        "results/fig10_transmitted_force_time.csv",
+        "results/fig10_harmonics.csv",
+        "figures/fig10_acceleration_spectra.png",
+        "figures/fig10_other_mounts.png",
+        "figures/fig10_transmitted_force.png",
         "results/replication.csv",
 
 
@@ -56,6 +63,8 @@ rule table1_models:
         vehicle=VEHICLE,
         rubber=RUBBER,
         quasi_linear=QUASI_LINEAR,
+        fluid=config["mounts"]["fluid"],
+        approximate=config["mounts"]["approximate"],
         paper=PAPER,
     output:
         report("results/table1_models.csv", caption="report/table1.rst", category="Tables"),
@@ -69,7 +78,8 @@ rule table1_models:
         "envs/hydromount.yaml"
     shell:
         "{params.hydromount} table1 --vehicle {input.vehicle} --mount rubber={input.rubber}"
-        " --mount quasi_linear={input.quasi_linear} --paper {input.paper} --out {output} 2> {log}"
+        " --mount quasi_linear={input.quasi_linear} --mount fluid={input.fluid}"
+        " --mount approximate={input.approximate} --paper {input.paper} --out {output} 2> {log}"
 
 
 rule modal_rubber:
@@ -403,6 +413,116 @@ rule fig9_figure:
         " --dof center_body --dof rear_body --dof rear_wheel --title '{params.title}' --out {output} 2> {log}"
 
 
+FIG10 = config["fig10"]
+# run_models (optional) runs a subset of fig10.models, e.g. in CI (tests/config_ci.yaml).
+FIG10_MODELS = list(FIG10.get("run_models", FIG10["models"]))
+for _label in [*FIG10_MODELS, FIG10["reference"], *FIG10["figure_models"], *FIG10["other_models"]]:
+    if _label not in FIG10["models"] or _label not in FIG10_MODELS:
+        raise ValueError(
+            f"config fig10: model {_label!r} is not one of fig10.models that are run ({', '.join(FIG10_MODELS)})"
+        )
+
+
+def fig10_variant(wildcards):
+    """The 'hydromount vehicle' options that change a model's mount (decoupler, non-linearities)."""
+    model = FIG10["models"][wildcards.model]
+    options = [f"--decoupler {model['decoupler']}"] if "decoupler" in model else []
+    if not model.get("vacuum_stage", True):
+        options.append("--no-vacuum-stage")
+    if not model.get("turbulent_track", True):
+        options.append("--laminar-track")
+    return " ".join(options)
+
+
+rule vehicle_response:
+    input:
+        vehicle=VEHICLE,
+        mount=lambda wildcards: config["mounts"][FIG10["models"][wildcards.model]["mount"]],
+        fluid=config["mounts"]["fluid"],
+    output:
+        spectra="results/fig10/{model}_spectra.csv",
+        time="results/fig10/{model}_time.csv",
+        harmonics="results/fig10/{model}_harmonics.csv",
+    wildcard_constraints:
+        model="|".join(FIG10_MODELS),
+    params:
+        hydromount=HYDROMOUNT,
+        variant=fig10_variant,
+        settings=lambda wildcards: (
+            "--force-amplitude-n {force_amplitude_n} --force-freq-hz {force_freq_hz} --duration-s {duration_s}"
+            " --sample-rate-hz {sample_rate_hz} --window {window}"
+        ).format(**config["fig9"]),
+        rtol=FIG10["rtol"],
+    log:
+        "logs/vehicle_response_{model}.log",
+    benchmark:
+        "benchmarks/vehicle_response_{model}.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} vehicle --vehicle {input.vehicle} --mount {input.mount} --label {wildcards.model}"
+        " {params.variant} --force-dof engine {params.settings} --rtol {params.rtol}"
+        " --spectra-out {output.spectra} --time-out {output.time} --harmonics-out {output.harmonics} 2> {log}"
+
+
+rule fig10_tables:
+    input:
+        spectra=expand("results/fig10/{model}_spectra.csv", model=FIG10_MODELS),
+        time=expand("results/fig10/{model}_time.csv", model=FIG10_MODELS),
+        harmonics=expand("results/fig10/{model}_harmonics.csv", model=FIG10_MODELS),
+    output:
+        acceleration=report(
+            "results/fig10_acceleration_spectra.csv", caption="report/fig10_data.rst", category="Tables"
+        ),
+        force_spectra="results/fig10_transmitted_force_spectra.csv",
+        force_time="results/fig10_transmitted_force_time.csv",
+        harmonics=report("results/fig10_harmonics.csv", caption="report/fig10_harmonics.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+    log:
+        "logs/fig10_tables.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "({params.hydromount} concat --where quantity=acceleration --out {output.acceleration} {input.spectra}"
+        " && {params.hydromount} concat --where quantity=transmitted_force --out {output.force_spectra} {input.spectra}"
+        " && {params.hydromount} concat --where quantity=transmitted_force --out {output.force_time} {input.time}"
+        " && {params.hydromount} concat --out {output.harmonics} {input.harmonics}) 2> {log}"
+
+
+rule fig10_figures:
+    input:
+        acceleration="results/fig10_acceleration_spectra.csv",
+        force_spectra="results/fig10_transmitted_force_spectra.csv",
+        force_time="results/fig10_transmitted_force_time.csv",
+    output:
+        fig10=report("figures/fig10_acceleration_spectra.png", caption="report/fig10.rst", category="Figures"),
+        others=report(
+            "figures/fig10_other_mounts.png", caption="report/fig10_other_mounts.rst", category="Figures"
+        ),
+        force=report(
+            "figures/fig10_transmitted_force.png", caption="report/fig10_transmitted_force.rst", category="Figures"
+        ),
+    params:
+        hydromount=HYDROMOUNT,
+        figure_models=",".join(FIG10["figure_models"]),
+        other_models=",".join(FIG10["other_models"]),
+        force_models=",".join(dict.fromkeys([*FIG10["figure_models"], *FIG10["other_models"]])),
+        force_freq_hz=config["fig9"]["force_freq_hz"],
+    log:
+        "logs/fig10_figures.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "({params.hydromount} plot-vehicle --spectra {input.acceleration} --models {params.figure_models}"
+        " --title 'Fig. 10: acceleration spectra, 1000 N engine force at 10 Hz' --out {output.fig10}"
+        " && {params.hydromount} plot-vehicle --spectra {input.acceleration} --models {params.other_models}"
+        " --title 'Fig. 10 with the free decoupler and the approximate model' --out {output.others}"
+        " && {params.hydromount} plot-transmitted-force --time {input.force_time} --spectra {input.force_spectra}"
+        " --models {params.force_models} --force-freq-hz {params.force_freq_hz}"
+        " --title 'Transmitted force F_T (Eq. 15)' --out {output.force}) 2> {log}"
+
+
 rule replication:
     input:
         paper=PAPER,
@@ -415,6 +535,8 @@ rule replication:
         fig7="results/fig7_waveforms.csv",
         fig8="results/fig8_dynamic_stiffness.csv",
         estimates="results/quasi_linear_estimates.csv",
+        fig10="results/fig10_acceleration_spectra.csv",
+        fig10_harmonics="results/fig10_harmonics.csv",
     output:
         report("results/replication.csv", caption="report/replication.rst", category="Replication"),
     params:
@@ -431,4 +553,5 @@ rule replication:
         " --result fig4_accelerance={input.fig4} --result fig9_displacement_spectra={input.fig9}"
         " --result fig7_waveforms={input.fig7} --result fig8_dynamic_stiffness={input.fig8}"
         " --result quasi_linear_estimates={input.estimates}"
+        " --result fig10_acceleration_spectra={input.fig10} --result fig10_harmonics={input.fig10_harmonics}"
         " --notes {input.notes} --out {output} 2> {log}"

@@ -51,5 +51,27 @@ properties:
       window: {enum: [end_taper, rectangular, hann]}
     required: [force_amplitude_n, force_freq_hz, duration_s, sample_rate_hz, window]
     additionalProperties: false
-required: [vehicle, mounts, paper_results, replication_notes, direct_inversion_amplitude_pp_mm, fig4, fig7, fig8, fig9]
+  fig10:
+    type: object
+    properties:
+      reference: {type: string}
+      figure_models: {type: array, items: {type: string}, minItems: 1}
+      other_models: {type: array, items: {type: string}, minItems: 1}
+      run_models: {type: array, items: {type: string}, minItems: 1}
+      rtol: {type: number, exclusiveMinimum: 0, maximum: 0.001}
+      models:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          properties:
+            mount: {enum: [rubber, quasi_linear, fluid, approximate, approximate_flow_law]}
+            decoupler: {enum: [free, fixed]}
+            vacuum_stage: {type: boolean}
+            turbulent_track: {type: boolean}
+          required: [mount]
+          additionalProperties: false
+    required: [reference, figure_models, other_models, rtol, models]
+    additionalProperties: false
+required: [vehicle, mounts, paper_results, replication_notes, direct_inversion_amplitude_pp_mm, fig4, fig7, fig8, fig9, fig10]
 additionalProperties: false

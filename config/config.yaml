@@ -34,3 +34,19 @@ fig9:
   duration_s: 20.0
   sample_rate_hz: 200.0
   window: end_taper
+# Fig. 10: the vehicle with each mount under Fig. 9's force and record, from rest. `models` maps a
+# label to a mount of `mounts` and the changes to make to it (decoupler; a non-linearity switched
+# off: vacuum_stage, turbulent_track); the last three locate the super-harmonics' sources (A19).
+fig10:
+  reference: quasi_linear
+  figure_models: [quasi_linear, fluid_fixed]
+  other_models: [quasi_linear, fluid_free, approximate]
+  rtol: 1.0e-8
+  models:
+    quasi_linear: {mount: quasi_linear}
+    fluid_fixed: {mount: fluid, decoupler: fixed}
+    fluid_free: {mount: fluid, decoupler: free}
+    approximate: {mount: approximate}
+    fluid_fixed_no_vacuum_stage: {mount: fluid, decoupler: fixed, vacuum_stage: false}
+    fluid_fixed_laminar_track: {mount: fluid, decoupler: fixed, turbulent_track: false}
+    fluid_fixed_linear_laws: {mount: fluid, decoupler: fixed, vacuum_stage: false, turbulent_track: false}

@@ -6,3 +6,8 @@ fig8:
   freq_min_hz: 1.0
   freq_max_hz: 50.0
   freq_step_hz: 7.0
+# Fig. 10 in CI: the two models the paper plots and the approximate model (about 50 s of integration);
+# the free decoupler and the non-linearity switches run in `make all` (their physics is in the tests).
+fig10:
+  run_models: [quasi_linear, fluid_fixed, approximate]
+  other_models: [quasi_linear, approximate]

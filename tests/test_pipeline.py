@@ -36,6 +36,13 @@ EXPECTED_OUTPUTS = [
     "figures/fig8_dynamic_stiffness.png",
     "figures/fig8_model_difference.png",
     "results/quasi_linear_estimates.csv",
+    "results/fig10_acceleration_spectra.csv",
+    "results/fig10_transmitted_force_spectra.csv",
+    "results/fig10_transmitted_force_time.csv",
+    "results/fig10_harmonics.csv",
+    "figures/fig10_acceleration_spectra.png",
+    "figures/fig10_other_mounts.png",
+    "figures/fig10_transmitted_force.png",
 ]
 _IGNORE = shutil.ignore_patterns(
     ".venv",
@@ -125,8 +132,8 @@ def test_replication_table_holds(built):
     from hydromount.params import read_yaml_mapping
 
     assert set(failed["quantity"]) <= set(read_yaml_mapping(REPLICATION_NOTES_FILE)), failed
-    not_built = table[table["within_tolerance"].isna()]
-    assert set(not_built["note"]) == {"not yet built"}
+    # Every model of Table 1 is built now: no row is left unevaluated.
+    assert table["within_tolerance"].notna().all(), table[table["within_tolerance"].isna()]
 
 
 def test_fig4_table_is_tidy(built):
