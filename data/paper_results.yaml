@@ -408,22 +408,28 @@ fig10_acceleration_spectra:
       paper: 24.1
       tolerance: 1.0
       unit: Hz
-    - quantity: "Fig. 10 dominant peak (quasi-linear model): frequency, the worst of the vehicle masses"
+    - quantity: "Fig. 10 dominant resonance peak (quasi-linear model): frequency, the worst of the vehicle masses"
       text: "The wheel hop resonance around 11 Hz is dominating the dynamic responses"
       kind: dominant_peak_frequency
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
       model: quasi_linear
       band_hz: [1.0, 50.0]
       paper: 11
       tolerance: 1.0
       unit: Hz
-    - quantity: "Fig. 10 dominant peak (fluid model, fixed decoupler): frequency, the worst of the vehicle masses"
+    - quantity: "Fig. 10 dominant resonance peak (fluid model, fixed decoupler): frequency, the worst of the vehicle masses"
       text: "The wheel hop resonance around 11 Hz is dominating the dynamic responses"
       kind: dominant_peak_frequency
+      harmonics_of_hz: 10.0
+      exclude_hz: 0.3
       model: fluid_fixed
       band_hz: [1.0, 50.0]
       paper: 11
       tolerance: 1.0
       unit: Hz
+    # "dominating": the highest resonance peak (a local maximum off the forced lines, which are the
+    # forced response and not a resonance) of each mass's spectrum is within 1 Hz of 11 Hz.
     # "its super-harmonics at the multiples of the fundamental frequency are predicted only by the
     # non-linear fluid (or approximate) model": the 2nd and 3rd harmonic lines stand at least 10 dB
     # above the quasi-linear spectrum at every mass, and the quasi-linear model's steady state has no

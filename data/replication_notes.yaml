@@ -24,4 +24,23 @@
   apart below the inertia-track resonance, where the approximate model's single b_ie(X) differs from the
   fluid model's flow-dependent R_i (paper_notes.md, A16)
 "Fig. 8 approximate vs fluid model: largest loss-angle difference on the grid": >-
-  not replicated: up to 23 deg (0.5 mm p-p, 14 Hz), for the reason of the |K*| row (paper_notes.md, A16)
+  not replicated: up to 22.5 deg (0.5 mm p-p, 14 Hz), for the reason of the |K*| row (paper_notes.md, A16)
+"Fig. 10 slopes of the acceleration spectra: largest difference, fluid (fixed decoupler) vs quasi-linear": >-
+  not replicated over 1-50 Hz: below the 2nd harmonic (1-18 Hz) the slopes agree within 3.3 dB/decade at
+  every mass, but above 20 Hz the fluid model's floor between the harmonic lines is 10-58 dB (median about
+  35 dB) above the quasi-linear spectrum at the body and wheels: the start-up transient mixes with the
+  harmonics (sidebands n f_e +- f_k), which a linear model cannot do (paper_notes.md, A19)
+"Fig. 10 out-of-phase coupled mode resonance (fluid model, fixed decoupler), engine spectrum: peak frequency": >-
+  not replicated: the fluid-mount vehicle has no mode within 1 Hz of 16.6 Hz; linearised at the run's own
+  mount deflection (6.8 mm p-p) its modes are 1.12, 8.73, 11.17, 11.96, 19.1 and 25.15 Hz. In Eqs. (13)-(16)
+  the fluid's inertia acts relative to the body, in the quasi-linear model of Table 4 on m_ie's absolute
+  motion, and the fluid parameters are not mount D's quasi-linear ones (paper_notes.md, A4, A11, A17)
+"Fig. 10 dominant resonance peak (quasi-linear model): frequency, the worst of the vehicle masses": >-
+  not replicated: the highest line is the 10 Hz forced response at every mass; among the resonance peaks
+  the vehicle bounce (1.1 Hz) is the highest at four masses, the wheel hops only at the wheels (8.75,
+  11.05 Hz). The text's "wheel hop resonance around 11 Hz" is most likely the forced 10 Hz peak next to
+  the front wheel hop (paper_notes.md, A19)
+"Fig. 10 dominant resonance peak (fluid model, fixed decoupler): frequency, the worst of the vehicle masses": >-
+  not replicated: as in the quasi-linear model the wheel hops lead only at the wheels; at the front and
+  centre body the highest resonance peak is the body bending (24.6 Hz), and there the 2nd harmonic line
+  (1.65 and 1.3 times the fundamental) is even higher than the forced one (paper_notes.md, A19)

@@ -355,3 +355,31 @@ def test_vehicle_writes_tidy_tables_for_a_linear_mount_and_concat_filters_rows(t
     figure = tmp_path / "f.png"
     assert main(["plot-vehicle", "--spectra", str(filtered), "--models", "ql,other", "--out", str(figure)]) == 2
     assert "other" in capsys.readouterr().err and not figure.exists()
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--mount", str(FLUID_FILE), "--harmonic-periods", "0"], "--harmonic-periods"),
+        (["--mount", str(FLUID_FILE), "--nominal-amplitude-pp-mm", "2"], "only an approximate mount"),
+        (["--mount", str(FLUID_FILE), "--time-out", "SAME"], "each output needs its own file"),
+    ],
+)
+def test_vehicle_refuses_options_it_would_ignore_or_misuse(tmp_path, capsys, extra, message):
+    out = tmp_path / "s.csv"
+    extra = [str(out) if e == "SAME" else e for e in extra]
+    arguments = ["vehicle", "--vehicle", str(VEHICLE_FILE), "--quiet", "--spectra-out", str(out)]
+    assert main([*arguments, *extra]) == EXIT_BAD_INPUT
+    assert message in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_concat_where_matches_numbers_and_refuses_values_no_row_has(tmp_path, capsys):
+    table = tmp_path / "t.csv"
+    table.write_text("freq_hz,quantity\n10.0,a\n20.0,b\n")
+    out = tmp_path / "o.csv"
+    assert main(["concat", "--where", "freq_hz=10", "--out", str(out), str(table)]) == 0
+    assert out.read_text().splitlines() == ["freq_hz,quantity", "10,a"]
+    out.unlink()
+    assert main(["concat", "--where", "quantity=c", "--out", str(out), str(table)]) == EXIT_BAD_INPUT
+    assert "no row has it" in capsys.readouterr().err and not out.exists()

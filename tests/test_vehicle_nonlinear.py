@@ -51,34 +51,51 @@ def _jacobian_at_rest(system: VehicleWithClearanceMount, keep: list[int]) -> np.
     return jacobian
 
 
-def _dynamic_states(system: VehicleWithClearanceMount, fixed: bool) -> list[int]:
-    """States of the linearised dynamics: not the energy quadratures, and not the decoupler's q_d and
-    V_d when it is fixed. The fluid states keep one more than the network (the chambers' total
-    volume balance, a pole at 0)."""
-    frozen = {"V_d_m3", "q_d_m3_per_s"} if fixed else set()
+def _dynamic_states(system: VehicleWithClearanceMount, mode: str) -> list[int]:
+    """States of the linearised dynamics: not the energy quadratures, and not the gap coordinate and
+    its rate when the plate sits at a stop. The mount states keep one more than the network: the
+    fluid's chamber volume balance, or the approximate model's F_1 beside x_ie + x_de (a pole at 0)."""
+    fluid = "p1_Pa" in system.state_names
+    frozen = set() if mode == "free" else ({"V_d_m3", "q_d_m3_per_s"} if fluid else {"x_de_m", "v_de_m_per_s"})
     return [k for k, name in enumerate(system.state_names) if not name.endswith("_J") and name not in frozen]
 
 
-@pytest.mark.parametrize("decoupler", ["fixed", "free"])
-def test_linearised_network_has_the_poles_of_the_fluid_vehicle_at_rest(decoupler):
-    """Two independent constructions: the Jacobian of the state equations (13)-(16) at rest, and the
-    modes of the linear network built from Table 5 (inerters for the fluid columns). Same poles."""
-    spec = load_mount(FLUID_FILE).model_copy(update={"decoupler": decoupler})
-    vehicle = load_vehicle(VEHICLE_FILE)
+@pytest.mark.parametrize(
+    ("mount_file", "decoupler"),
+    [(FLUID_FILE, "fixed"), (FLUID_FILE, "free"), (APPROXIMATE_FILE, "free"), (APPROXIMATE_FILE, "coupled")],
+)
+def test_linearised_network_has_the_poles_of_the_non_linear_vehicle_at_rest(mount_file, decoupler):
+    """Two independent constructions: the Jacobian of the state equations (Eqs. 13-16 with Eqs. 2-5, or
+    Eqs. 8b, 9b, 10b) at rest, and the modes of the linear network built from Table 5 (inerters for
+    the fluid columns). Same poles, oscillatory and real. "coupled": the approximate model with its
+    plate held at the lower stop, against the coupled network (Eq. 10b: m_ie + m_de)."""
     from hydromount.mounts import mount_from_spec
     from hydromount.mounts.nonlinear import LinearisedMount
 
+    vehicle = load_vehicle(VEHICLE_FILE)
+    spec = load_mount(mount_file)
+    if mount_file == FLUID_FILE:
+        spec = spec.model_copy(update={"decoupler": decoupler})
     mount = mount_from_spec(spec)
     system = VehicleWithClearanceMount(assemble(vehicle, mount), _force())
-    poles = np.linalg.eigvals(_jacobian_at_rest(system, _dynamic_states(system, decoupler == "fixed")))
-    linear = complex_modes(assemble(vehicle, LinearisedMount(mount)))
-    expected = [m.eigenvalue for m in linear.modes] + list(linear.real_poles)
+    mode = "free"
+    if decoupler in ("fixed", "coupled"):
+        mode = "lower"
+    if decoupler == "coupled":
+        initial = system.mount.initial_state
+        system.mount.initial_state = lambda: (np.zeros(7), "lower")  # plate at rest on the lower stop
+    poles = np.linalg.eigvals(_jacobian_at_rest(system, _dynamic_states(system, mode)))
+    if decoupler == "coupled":
+        system.mount.initial_state = initial
+    linear = complex_modes(assemble(vehicle, LinearisedMount(mount, coupled=decoupler == "coupled")))
     oscillatory = sorted((p for p in poles if p.imag > 1e-6), key=lambda p: p.imag)
     assert len(oscillatory) == len(linear.modes)
-    for found, mode in zip(oscillatory, linear.modes, strict=True):
-        assert abs(found - mode.eigenvalue) < 1e-5 * abs(mode.eigenvalue)
-    assert len(poles) == 2 * len(linear.modes) + len(linear.real_poles) + 1  # + the chamber-volume pole at 0
-    assert len(expected) >= 7
+    for found, mode_ in zip(oscillatory, linear.modes, strict=True):
+        assert abs(found - mode_.eigenvalue) < 1e-5 * abs(mode_.eigenvalue)  # FD of R_1 |q| q at q = 0
+    real = np.sort(poles[np.abs(poles.imag) <= 1e-6].real)
+    expected = np.sort([*linear.real_poles, 0.0])  # + the conserved combination's pole at 0
+    assert len(real) == len(expected)
+    assert np.allclose(real, expected, atol=1e-3 * max(1.0, np.abs(expected).max()))
 
 
 def test_continuity_as_printed_in_eq_14_makes_the_vehicle_unstable():
@@ -95,7 +112,7 @@ def test_continuity_as_printed_in_eq_14_makes_the_vehicle_unstable():
 
     network = build_vehicle(VEHICLE_FILE, FLUID_FILE, _force(), FIXED)
     passive = VehicleWithClearanceMount(network, _force())
-    keep = _dynamic_states(passive, fixed=True)
+    keep = _dynamic_states(passive, "lower")
     assert np.linalg.eigvals(_jacobian_at_rest(passive, keep)).real.max() < 1e-9
     printed = VehicleWithClearanceMount(network, _force())
     printed.mount = PrintedSign(spec)
@@ -133,11 +150,15 @@ def test_linear_laws_give_the_linearised_vehicle_at_full_force():
 )
 def test_energy_balance_closes_over_the_record(mount_file, variant):
     """Engine work = change of stored energy (vehicle and mount, the vacuum stage's non-quadratic
-    chamber included) + dissipation (vehicle, rubber, track, decoupler) + impact losses."""
+    chamber and the fluid columns' kinetic energy included) + dissipation (vehicle, rubber, track,
+    decoupler) + impact losses, from the start to every sample of the record."""
     force = _force()
     network = build_vehicle(VEHICLE_FILE, mount_file, force, variant)
     response = time_response(network, force, np.arange(600) / 200.0, rtol=1e-9)
-    assert abs(response.energy_balance_error) < 1e-6
+    # checked at every sample, against the larger of the work and the largest stored energy
+    assert response.energy_balance_error < 1e-6
+    if mount_file == FLUID_FILE:  # the record does go through the vacuum stage's non-quadratic energy
+        assert response.mount_states[:, 0].min() < load_mount(FLUID_FILE).vacuum_pressure
     if variant.decoupler != "fixed":
         assert response.switches > 10  # the decoupler does hit its stops at 1000 N
 

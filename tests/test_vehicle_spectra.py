@@ -12,13 +12,22 @@ import pytest
 from conftest import PARAMS, QUASI_LINEAR_FILE, VEHICLE_FILE
 
 from hydromount.analysis.modal import complex_modes
-from hydromount.analysis.spectra import amplitude_spectrum
-from hydromount.analysis.transient import HarmonicForce, steady_state_response
+from hydromount.analysis.transient import HarmonicForce
 from hydromount.model import load_network
+from hydromount.mounts import mount_from_spec
+from hydromount.mounts.nonlinear import LinearisedMount
+from hydromount.network import assemble
+from hydromount.params import load_mount, load_vehicle
 from hydromount.studies.claims import spectral_slope_db_per_decade, vehicle_claim_value
 from hydromount.studies.modal_tables import labelled_modes
 from hydromount.studies.responses import SpectrumSettings
-from hydromount.studies.vehicle_spectra import MountVariant, linearised_vehicle, vehicle_tables
+from hydromount.studies.vehicle_spectra import (
+    MountVariant,
+    build_vehicle,
+    run_vehicle,
+    spectra_table,
+    steady_harmonics,
+)
 
 pytestmark = pytest.mark.xdist_group("fig10")
 
@@ -29,15 +38,23 @@ FIXED = MountVariant(decoupler="fixed")
 
 
 def _run(label, mount_file, variant=None, rtol=1e-8):
+    """(acceleration spectra, harmonics, steady mount deflection [m, p-p]) of one 20 s record."""
     variant = variant or MountVariant()
-    _, spectra, harmonics = vehicle_tables(label, VEHICLE_FILE, mount_file, FORCE, SETTINGS, variant, rtol=rtol)
-    return spectra[spectra["quantity"] == "acceleration"], harmonics
+    network = build_vehicle(VEHICLE_FILE, mount_file, FORCE, variant)
+    response = run_vehicle(network, FORCE, SETTINGS, rtol)
+    spectra = spectra_table(label, network, response, SETTINGS)
+    harmonics = steady_harmonics(response, network, FORCE)
+    harmonics.insert(0, "model", label)
+    last = response.t_s >= response.t_s[-1] - 2.0
+    compression = (response.displacement_m[:, network.index("front_body")] - response.displacement_m[:, 0])[last]
+    return spectra[spectra["quantity"] == "acceleration"], harmonics, float(np.ptp(compression))
 
 
 @pytest.fixture(scope="module")
 def fig10():
     runs = [_run("quasi_linear", QUASI_LINEAR_FILE), _run("fluid_fixed", FLUID_FILE, FIXED)]
-    return pd.concat([r[0] for r in runs], ignore_index=True), pd.concat([r[1] for r in runs], ignore_index=True)
+    spectra = pd.concat([r[0] for r in runs], ignore_index=True)
+    return spectra, pd.concat([r[1] for r in runs], ignore_index=True), runs[1][2]
 
 
 def _claims(paper, kind):
@@ -58,7 +75,7 @@ def test_resonance_claims_look_where_each_mode_moves_most(paper, quasi_linear_ne
 def test_super_harmonics_appear_only_in_the_non_linear_model(paper, fig10):
     """Replicated: the 20 and 30 Hz lines stand tens of dB above the quasi-linear spectrum at every
     mass, and the quasi-linear steady state has no harmonic above 1e-3 of its fundamental."""
-    spectra, harmonics = fig10
+    spectra, harmonics, _ = fig10
     for claim in _claims(paper, "level_above_reference_min"):
         assert vehicle_claim_value(claim, spectra, harmonics) >= claim["threshold"]
     for claim in _claims(paper, "steady_harmonic_max"):
@@ -69,7 +86,7 @@ def test_slopes_agree_below_the_second_harmonic_but_not_over_the_whole_band(pape
     """Not replicated over 1-50 Hz (the row): above 20 Hz the fluid model's floor between the lines is
     raised by intermodulation of the start-up transient with the harmonics. Below the 2nd harmonic
     (1-18 Hz) the slopes agree within 3.5 dB/decade at every mass."""
-    spectra, harmonics = fig10
+    spectra, harmonics, _ = fig10
     (claim,) = _claims(paper, "slope_difference_max")
     assert vehicle_claim_value(claim, spectra, harmonics) > claim["threshold"]
     low = {**claim, "band_hz": [1.0, 18.0]}
@@ -81,68 +98,64 @@ def test_slopes_agree_below_the_second_harmonic_but_not_over_the_whole_band(pape
 
 
 def test_resonances_of_table_4_in_the_spectra(paper, fig10):
-    """Replicated for the quasi-linear model where a resonance can show at all; for the fluid model
-    the vehicle bounce and body bending are there, the out-of-phase coupled mode is not."""
-    spectra, harmonics = fig10
+    """Replicated for every lightly damped mode in the quasi-linear model (the wheel hops as peaks on
+    the skirt of the 10 Hz line), and for all but the out-of-phase coupled mode in the fluid model."""
+    spectra, harmonics, _ = fig10
     found = {}
     for claim in _claims(paper, "resonance_peak_frequency"):
-        found[(claim["select"]["model"], claim["mode"])] = vehicle_claim_value(claim, spectra, harmonics)
-        value = found[(claim["select"]["model"], claim["mode"])]
+        value = vehicle_claim_value(claim, spectra, harmonics)
+        found[(claim["select"]["model"], claim["mode"])] = value
         if not np.isnan(value):
             assert abs(value - claim["paper"]) <= claim["tolerance"], claim["quantity"]
     for model in ("quasi_linear", "fluid_fixed"):
-        assert abs(found[(model, "Vehicle bounce")] - 1.1) < 0.1
+        for mode, fn_hz in (("Vehicle bounce", 1.1), ("Rear wheel hop", 8.73), ("Front wheel hop", 11.18)):
+            # within 4 bins (0.2 Hz): a peak on the forced line's skirt is pulled toward the line
+            assert abs(found[(model, mode)] - fn_hz) < 0.2, (model, mode)
         assert abs(found[(model, "Body bending")] - 24.1) < 1.0
-        # Both wheel hops sit within 1.3 Hz of the 10 Hz forced line: no peak of their own (next test).
-        assert np.isnan(found[(model, "Rear wheel hop")]) and np.isnan(found[(model, "Front wheel hop")])
     assert abs(found[("quasi_linear", "Coupled mode II (out of phase)")] - 16.6) < 0.5
     assert np.isnan(found[("fluid_fixed", "Coupled mode II (out of phase)")])
 
 
-def test_wheel_hops_are_in_the_transient_but_under_the_forced_line(quasi_linear_network):
-    """Explanation of the two wheel-hop rows: the transient alone (the response minus its steady
-    state) peaks at the wheel hops; in the record the 10 Hz forced line's leakage covers them."""
-    from hydromount.analysis.transient import exact_response
-
-    t_s = SETTINGS.times_s()
-    total = exact_response(quasi_linear_network, FORCE, t_s)
-    transient = total.displacement_m - steady_state_response(quasi_linear_network, FORCE, t_s).displacement_m
-    freq_hz, amplitude = amplitude_spectrum(transient, SETTINGS.sample_rate_hz, SETTINGS.window)
-    for dof, fn_hz in (("rear_wheel", 8.73), ("front_wheel", 11.18)):
-        k = quasi_linear_network.index(dof)
-        band = (freq_hz > fn_hz - 1) & (freq_hz < fn_hz + 1)
-        assert abs(freq_hz[band][np.argmax(amplitude[band, k])] - fn_hz) < 0.15
-
-
-def test_the_fluid_vehicle_has_no_mode_near_16_6_hz():
-    """Explanation of the coupled-mode-II row: the fluid-mount vehicle's own modes (its linearisation:
-    the fluid's inertia acts relative to the body, and its laminar track resistance) have none within
-    1 Hz of Table 4's 16.6 Hz, where the quasi-linear vehicle's m_ie mode is (paper_notes.md, A17)."""
-    modes = complex_modes(linearised_vehicle(VEHICLE_FILE, FLUID_FILE, FIXED)).modes
+def test_the_fluid_vehicle_has_no_mode_near_16_6_hz(fig10):
+    """Explanation of the coupled-mode-II row: linearised at the run's own mount deflection (the
+    turbulent track loss at its describing-function value), the fluid-mount vehicle has no mode within
+    1 Hz of Table 4's 16.6 Hz, where the quasi-linear vehicle's m_ie mode is (paper_notes.md, A17);
+    its body bending is near the 24.6 Hz peak the run shows."""
+    *_, deflection_pp_m = fig10
+    assert 5e-3 < deflection_pp_m < 9e-3
+    vehicle = load_vehicle(VEHICLE_FILE)
+    mount = mount_from_spec(load_mount(FLUID_FILE).model_copy(update={"decoupler": "fixed"}))
+    modes = complex_modes(assemble(vehicle, LinearisedMount(mount, amplitude_pp_m=deflection_pp_m))).modes
     assert min(abs(m.freq_hz - 16.6) for m in modes) > 1.0
+    assert min(abs(m.freq_hz - 24.6) for m in modes) < 1.0
     table4 = complex_modes(load_network(VEHICLE_FILE, QUASI_LINEAR_FILE)).modes
     assert min(abs(m.freq_hz - 16.6) for m in table4) < 0.05
 
 
-def test_dominant_peak_is_the_forced_line_and_for_the_fluid_model_its_second_harmonic_at_the_body(paper, fig10):
-    """The quasi-linear spectra peak at 10 Hz, the forced response, amplified by the front wheel hop
-    (11.2 Hz) next to it: within the 1 Hz of "around 11 Hz". In the fluid model the 2nd harmonic
-    exceeds the fundamental at the front and centre body, so there the 20 Hz line dominates."""
-    spectra, harmonics = fig10
+def test_the_highest_line_is_the_forced_response_the_highest_resonance_not_a_wheel_hop(paper, fig10):
+    """Explanation of the two "dominating" rows. The highest line of every mass's spectrum is the 10 Hz
+    forced response (in the fluid model the 20 Hz harmonic at the front body, where the 2nd harmonic
+    exceeds the fundamental); among the resonance peaks the highest is the vehicle bounce (1.1 Hz) at
+    most masses of the quasi-linear model, and the body bending (24.6 Hz) at the body of the fluid model;
+    the wheel hops lead only at the wheels. So the text's "wheel hop around 11 Hz" is most likely the
+    forced line next to the front wheel hop."""
+    spectra, harmonics, _ = fig10
     values = {c["model"]: vehicle_claim_value(c, spectra, harmonics) for c in _claims(paper, "dominant_peak_frequency")}
-    assert values["quasi_linear"] == pytest.approx(10.0)
-    assert values["fluid_fixed"] == pytest.approx(20.0)
+    assert values["quasi_linear"] == pytest.approx(1.1)
+    assert abs(values["fluid_fixed"] - 24.6) < 0.2
+    highest = spectra.loc[spectra.groupby(["model", "dof"])["mag_db"].idxmax()].set_index(["model", "dof"])
+    assert (highest.loc["quasi_linear", "freq_hz"] == 10.0).all()
+    assert highest.loc[("fluid_fixed", "front_body"), "freq_hz"] == 20.0
     second = harmonics[(harmonics["model"] == "fluid_fixed") & (harmonics["order"] == 2)].set_index("dof")
     assert second.loc["front_body", "relative_to_fundamental"] > 1.0
-    assert second.loc["engine", "relative_to_fundamental"] < 1.0
 
 
 def test_time_integration_is_converged_at_the_peaks_and_the_harmonics(fig10):
     """Halving the integration tolerance changes the Fig. 10 spectra by less than 0.1 dB at the
     peaks (the forced line and the resonance peaks found) and at 20 and 30 Hz."""
-    spectra, _ = fig10
+    spectra, _, _ = fig10
     reference = spectra[spectra["model"] == "fluid_fixed"]
-    halved, _ = _run("fluid_fixed", FLUID_FILE, FIXED, rtol=0.5e-8)
+    halved, _, _ = _run("fluid_fixed", FLUID_FILE, FIXED, rtol=0.5e-8)
     for dof, curve in reference.groupby("dof"):
         other = halved[halved["dof"] == dof].set_index("freq_hz")["mag_db"]
         curve = curve.set_index("freq_hz")["mag_db"]

@@ -28,6 +28,13 @@ def _key_value(text: str) -> tuple[str, str]:
     return name, path
 
 
+def _column_value(text: str) -> tuple[str, str]:
+    if "=" not in text or not text.split("=", 1)[0]:
+        raise argparse.ArgumentTypeError(f"expected COLUMN=VALUE, got {text!r}")
+    column, value = text.split("=", 1)
+    return column, value
+
+
 def _read_csv(path: str, required: tuple[str, ...] = (), what: str = ""):
     """Read a result CSV; a missing file, an empty one or missing columns are usage errors."""
     import pandas as pd
@@ -341,8 +348,18 @@ def cmd_vehicle(args) -> None:
     _check_dofs(args.vehicle, {args.label: args.mount}, "--force-dof", [args.force_dof])
     force, settings = _force_and_record(args)
     _finite_positive("--rtol", args.rtol)
+    if args.harmonic_periods < 1:
+        raise UsageError(f"--harmonic-periods: must be a positive whole number, got {args.harmonic_periods}")
     if args.nominal_amplitude_pp_mm is not None:
         _finite_positive("--nominal-amplitude-pp-mm", args.nominal_amplitude_pp_mm)
+        if spec.type != "approximate" or spec.track_resistance != "describing_function":
+            raise UsageError(
+                f"--nominal-amplitude-pp-mm: only an approximate mount with a describing-function b_ie uses it; "
+                f"{args.mount} is not one"
+            )
+    outputs = [p for p in (args.spectra_out, args.time_out, args.harmonics_out) if p]
+    if len({str(Path(p).resolve()) for p in outputs}) != len(outputs):
+        raise UsageError("--spectra-out/--time-out/--harmonics-out: each output needs its own file")
     periods = int(round(args.duration_s * args.force_freq_hz))
     per_period = args.sample_rate_hz / args.force_freq_hz
     if periods < args.harmonic_periods or abs(per_period - round(per_period)) > 1e-9:
@@ -371,7 +388,7 @@ def cmd_vehicle(args) -> None:
             progress,
             args.harmonic_periods,
         )
-    except SwitchingError as exc:
+    except (SwitchingError, RuntimeError) as exc:
         raise UsageError(f"{args.mount}: {exc}") from None
     outputs = {args.spectra_out: spectra}
     if args.time_out:
@@ -471,7 +488,17 @@ def cmd_concat(args) -> None:
     for column, value in args.where:
         if column not in table.columns:
             raise UsageError(f"--where {column}=...: no such column; columns are: {', '.join(table.columns)}")
-        table = table[table[column].astype(str) == value]
+        as_text = table[column].astype(str)
+        keep = as_text == value
+        numbers = pd.to_numeric(table[column], errors="coerce")
+        try:  # 10 matches 10.0 in a numeric column
+            keep |= numbers == float(value)
+        except ValueError:
+            pass
+        if not keep.any():
+            present = ", ".join(sorted(set(as_text))[:12])
+            raise UsageError(f"--where {column}={value}: no row has it; values of {column} include: {present}")
+        table = table[keep]
     write_csv(table, args.out)
 
 
@@ -642,7 +669,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--where",
         action="append",
-        type=_key_value,
+        type=_column_value,
         default=[],
         metavar="COLUMN=VALUE",
         help="keep only the rows whose COLUMN equals VALUE; repeatable (all must hold)",

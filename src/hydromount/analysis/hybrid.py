@@ -81,6 +81,7 @@ class Trajectory:
     states: list = field(default_factory=list)
     modes: list = field(default_factory=list)
     switches: list = field(default_factory=list)  # (t, from_mode, to_mode)
+    impacts: list = field(default_factory=list)  # (t, energy lost [J])
     impact_loss_J: float = 0.0
 
     def arrays(self):
@@ -191,4 +192,5 @@ def _transition(model, drive, t, y, mode, hit, trajectory) -> str:
     after, lost = model.impact(y, stop)
     y[:] = after
     trajectory.impact_loss_J += lost
+    trajectory.impacts.append((t, lost))
     return stop if model.pressing_force(t, y, stop, *drive(t)) > 0 else FREE

@@ -149,7 +149,8 @@ class VehicleTimeResponse:
     """Decoupler mode per sample (non-linear mounts only)."""
     switches: int = 0
     energy_balance_error: float = 0.0
-    """(W_e - dE - dissipation - impact losses) / W_e over the record (non-linear mounts; 0 for exact)."""
+    """The largest |W_e - dE - dissipation - impact losses| from the start to any sample, relative to
+    the larger of the engine's work and the largest stored energy (non-linear mounts; 0 for exact)."""
 
 
 def linear_transmitted_force(network: Network, x: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
@@ -211,7 +212,7 @@ def nonlinear_time_response(
         return (force(t),)
 
     edges = np.append(np.arange(t_s[0], t_s[-1], chunk_s), t_s[-1])
-    states, modes, switches, impact_loss = [], [], 0, 0.0
+    states, modes, switches, impacts = [], [], 0, []
     z_start = z.copy()
     for k, (start, end) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
         last = k == len(edges) - 2
@@ -223,7 +224,7 @@ def nonlinear_time_response(
         states.append(chunk_states.reshape(len(inside), system.n_states))
         modes.append(chunk_modes)
         switches += len(trajectory.switches)
-        impact_loss += trajectory.impact_loss_J
+        impacts += trajectory.impacts
         if progress is not None:
             progress(end - t_s[0], t_s[-1] - t_s[0])
     states, modes = np.concatenate(states), np.concatenate(modes)
@@ -248,28 +249,40 @@ def nonlinear_time_response(
         mount_states=mount_states,
         modes=modes,
         switches=switches,
-        energy_balance_error=_energy_balance_error(system, z_start, z, impact_loss),
+        energy_balance_error=_energy_balance_error(system, z_start, t_s, states, impacts),
     )
 
 
-def _energy_balance_error(system: VehicleWithClearanceMount, z0, z1, impact_loss: float) -> float:
+def energy_residuals(system: VehicleWithClearanceMount, z0, t_s, states, impacts) -> tuple[np.ndarray, float]:
+    """W_e - dE_stored - dissipation - impact losses [J] from the start state ``z0`` to each sample,
+    and the energy scale it is measured against (the larger of the work and the largest stored energy)."""
     names = system.state_names
-    y0, y1 = system.mount_state(z0), system.mount_state(z1)
-    (x0, _), (x1, _) = system.compression(z0), system.compression(z1)
-    engine_work = z1[names.index("engine_work_J")] - z0[names.index("engine_work_J")]
-    dissipated = (
-        z1[names.index("vehicle_dissipated_J")]
-        - z0[names.index("vehicle_dissipated_J")]
-        + y1[system.mount.state_names.index("dissipated_J")]
-        - y0[system.mount.state_names.index("dissipated_J")]
-    )
-    stored = (
-        system.vehicle_energy(z1)
-        - system.vehicle_energy(z0)
-        + system.mount.stored_energy(y1, x1)
-        - system.mount.stored_energy(y0, x0)
-    )
-    return float((engine_work - stored - dissipated - impact_loss) / engine_work)
+    work_at = names.index("engine_work_J")
+    vehicle_loss_at = names.index("vehicle_dissipated_J")
+    mount_loss_at = system.mount_slice.start + system.mount.state_names.index("dissipated_J")
+
+    def stored(z):
+        x, _ = system.compression(z)
+        return system.vehicle_energy(z) + system.mount.stored_energy(system.mount_state(z), x)
+
+    e0 = stored(z0)
+    impact_t = np.array([t for t, _ in impacts])
+    impact_lost = np.cumsum([lost for _, lost in impacts])
+    residuals, largest_stored = np.zeros(len(t_s)), 0.0
+    for k, (t, z) in enumerate(zip(t_s, states, strict=True)):
+        e = stored(z)
+        largest_stored = max(largest_stored, e)
+        count = int(np.searchsorted(impact_t, t, side="right"))
+        lost = impact_lost[count - 1] if count else 0.0
+        dissipated = z[vehicle_loss_at] - z0[vehicle_loss_at] + z[mount_loss_at] - z0[mount_loss_at]
+        residuals[k] = (z[work_at] - z0[work_at]) - (e - e0) - dissipated - lost
+    work = abs(states[-1][work_at] - z0[work_at])
+    return residuals, max(work, largest_stored)
+
+
+def _energy_balance_error(system, z0, t_s, states, impacts) -> float:
+    residuals, scale = energy_residuals(system, z0, t_s, states, impacts)
+    return float(np.abs(residuals).max() / scale)
 
 
 def time_response(network: Network, force: HarmonicForce, t_s, **integration) -> VehicleTimeResponse:

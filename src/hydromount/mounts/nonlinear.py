@@ -47,6 +47,9 @@ def _linear_fluid_columns(
     ]
     nodes = [track]
     chamber = track
+    if fixed and not decoupler_inertia_on_track:
+        # Eq. (10b): with the plate at a stop m_de rides on m_ie, (m_ie + m_de) x_ie''.
+        elements.append(VoigtElement("mount_decoupler_mass", "m_de", track.name, body.name, 0.0, 0.0, "mount", p.m_de))
     if not fixed:
         chamber = Node(DECOUPLER_NODE, "Decoupler m_de", "mount_fluid", 0.0, engine.position_m, owner="mount")
         nodes.append(chamber)
@@ -74,8 +77,11 @@ class _ClearanceMount(MountSubsystem):
     def clearance_model(self):
         raise NotImplementedError
 
-    def linearised_contribution(self, engine: Node, body: Node, coupled: bool = False) -> MountContribution:
-        """The small-amplitude linear network; ``coupled``: with the decoupler held at a stop."""
+    def linearised_contribution(
+        self, engine: Node, body: Node, coupled: bool = False, amplitude_pp_m: float = 0.0
+    ) -> MountContribution:
+        """The linear network (small-amplitude limit, or describing functions at a mount amplitude
+        [m, p-p]); ``coupled``: with the decoupler held at a stop."""
         raise NotImplementedError
 
     def contribution(self, engine: Node, body: Node) -> MountContribution:
@@ -101,13 +107,19 @@ class FluidMount(_ClearanceMount):
     def clearance_model(self) -> FluidMountModel:
         return FluidMountModel(self.spec)
 
-    def linearised_contribution(self, engine: Node, body: Node, coupled: bool = False) -> MountContribution:
+    def linearised_contribution(
+        self, engine: Node, body: Node, coupled: bool = False, amplitude_pp_m: float = 0.0
+    ) -> MountContribution:
+        """``amplitude_pp_m`` > 0: the turbulent track loss at its describing-function value for that
+        mount amplitude (as the approximate model's b_ie, A13), the linear model of a run at that
+        amplitude; 0: laminar, the small-amplitude limit."""
         from hydromount.mounts.approximate import effective_parameters
+        from hydromount.studies.nonlinear_mounts import nominal_track_flow
 
         fixed = coupled or self.spec.decoupler == "fixed"
-        linear = _linear_fluid_columns(
-            engine, body, effective_parameters(self.spec), fixed, decoupler_inertia_on_track=True
-        )
+        flow = nominal_track_flow(self.spec, amplitude_pp_m) if amplitude_pp_m > 0 else 0.0
+        parameters = effective_parameters(self.spec, flow)
+        linear = _linear_fluid_columns(engine, body, parameters, fixed, decoupler_inertia_on_track=True)
         return MountContribution(linear.nodes, (_rubber_mass(engine, self.rubber_mass_kg), *linear.elements))
 
 

@@ -174,17 +174,30 @@ def spectral_slope_db_per_decade(curve: pd.DataFrame, claim: dict) -> float:
     return float(np.polyfit(np.log10(curve["freq_hz"].to_numpy()[keep]), curve["mag_db"].to_numpy()[keep], 1)[0])
 
 
-def resonance_peak_hz(curve: pd.DataFrame, claim: dict) -> float:
-    """The frequency of the highest bin in the band off the forced lines, if it is a local maximum
-    (a resonance peak); NaN if the highest bin is at the band's edge (no peak of its own there)."""
-    curve = _band(curve, claim["band_hz"])
+def _peaks_off_the_lines(curve: pd.DataFrame, claim: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(freq, level, is_peak) over the band off the forced lines, where is_peak marks a local maximum
+    of the whole spectrum (both neighbouring bins lower), so that the skirt of an excluded line next to
+    the gap is not taken for a peak."""
     freq, level = curve["freq_hz"].to_numpy(), curve["mag_db"].to_numpy()
-    keep = _away_from_harmonics(freq, claim)
-    freq, level = freq[keep], level[keep]
-    k = int(np.argmax(level))
-    if k in (0, len(level) - 1) or not (level[k] > level[k - 1] and level[k] > level[k + 1]):
+    is_peak = np.zeros(len(level), dtype=bool)
+    is_peak[1:-1] = (level[1:-1] > level[:-2]) & (level[1:-1] > level[2:])
+    keep = (freq >= claim["band_hz"][0]) & (freq <= claim["band_hz"][1]) & _away_from_harmonics(freq, claim)
+    return freq[keep], level[keep], is_peak[keep]
+
+
+def resonance_peak_hz(curve: pd.DataFrame, claim: dict) -> float:
+    """The frequency of the highest peak (a local maximum of the spectrum) in the band off the forced
+    lines; NaN if the band has none (only a skirt or a slope)."""
+    freq, level, is_peak = _peaks_off_the_lines(curve, claim)
+    if not is_peak.any():
         return float("nan")
-    return float(freq[k])
+    return float(freq[is_peak][np.argmax(level[is_peak])])
+
+
+def dominant_resonance_hz(curve: pd.DataFrame, claim: dict) -> float:
+    """The frequency of the highest peak over the whole band, off the forced lines: the dominant
+    resonance, not the forced response itself (the search of :func:`resonance_peak_hz`)."""
+    return resonance_peak_hz(curve, claim)
 
 
 def vehicle_claim_value(claim: dict, spectra: pd.DataFrame, harmonics: pd.DataFrame) -> float:
@@ -194,8 +207,8 @@ def vehicle_claim_value(claim: dict, spectra: pd.DataFrame, harmonics: pd.DataFr
     * ``slope_difference_max``: the largest |slope of ``model`` - slope of ``reference_model``| over
       the masses [dB/decade] (:func:`spectral_slope_db_per_decade`);
     * ``resonance_peak_frequency``: :func:`resonance_peak_hz` of ``select: {model, dof}``;
-    * ``dominant_peak_frequency``: the frequency of each mass's highest bin in the band, the one
-      farthest from ``paper`` among the masses (the worst case);
+    * ``dominant_peak_frequency``: each mass's :func:`dominant_resonance_hz`, the one farthest from
+      ``paper`` among the masses (the worst case);
     * ``level_above_reference_min``: the smallest level difference ``model`` - ``reference_model`` at
       ``freq_hz`` over the masses [dB];
     * ``steady_harmonic_max``: the largest steady-state harmonic of ``orders`` relative to the
@@ -211,10 +224,7 @@ def vehicle_claim_value(claim: dict, spectra: pd.DataFrame, harmonics: pd.DataFr
     if kind == "resonance_peak_frequency":
         return resonance_peak_hz(_vehicle_curves(spectra, claim["select"]["model"])[claim["select"]["dof"]], claim)
     if kind == "dominant_peak_frequency":
-        peaks = []
-        for curve in _vehicle_curves(spectra, claim["model"]).values():
-            curve = _band(curve, claim["band_hz"])
-            peaks.append(float(curve["freq_hz"].to_numpy()[np.argmax(curve["mag_db"].to_numpy())]))
+        peaks = [dominant_resonance_hz(curve, claim) for curve in _vehicle_curves(spectra, claim["model"]).values()]
         return max(peaks, key=lambda f: abs(f - claim["paper"]))
     if kind == "level_above_reference_min":
         model, reference = _vehicle_curves(spectra, claim["model"]), _vehicle_curves(spectra, claim["reference_model"])

@@ -63,24 +63,28 @@ class MountVariant:
         return spec.model_copy(update={"fluid": fluid}) if isinstance(spec, ApproximateMountSpec) else fluid
 
 
-def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce, iterations: int = 20) -> float:
+def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce) -> float:
     """The mount's steady deflection [m, p-p] at the forcing frequency, for an approximate model whose
-    describing-function b_ie depends on it (paper_notes.md, A18): the fixed point X = X(b_ie(X)) of
-    the vehicle with the approximate mount's coupled linear network (decoupler at a stop, b_ie at X).
-    Converges in a few steps because b_ie grows with X and X falls with b_ie."""
+    describing-function b_ie depends on it (paper_notes.md, A18): the fixed point X = G(X), G(X) the
+    deflection of the vehicle with the approximate mount's coupled linear network (plate at a stop,
+    b_ie at X). G falls as X grows (more b_ie, less deflection), so X - G(X) has one root in
+    [0, G(0)], found by bracketing; 0 for a mount whose b_ie does not depend on a nominal amplitude."""
+    from scipy.optimize import brentq
+
     if not isinstance(spec, ApproximateMountSpec) or spec.track_resistance == "flow_dependent":
         return 0.0
     mount = mount_from_spec(spec)
-    amplitude = 0.0
-    for _ in range(iterations):
+    slot = vehicle.mount_slot
+
+    def deflection(amplitude):
         network = assemble(vehicle, LinearisedMount(mount, coupled=True, amplitude_pp_m=amplitude))
         h = receptance(network, [force.freq_hz], excitation=force.dof)[0, :, 0]
-        slot = vehicle.mount_slot
-        new = 2 * force.amplitude_N * abs(h[network.index(slot.body)] - h[network.index(slot.engine)])
-        if abs(new - amplitude) <= 1e-9 * new:
-            return float(new)
-        amplitude = new
-    return float(amplitude)
+        return 2 * force.amplitude_N * abs(h[network.index(slot.body)] - h[network.index(slot.engine)])
+
+    upper = deflection(0.0)  # the laminar b_ie gives the largest deflection
+    if upper == 0.0:
+        return 0.0
+    return float(brentq(lambda x: x - deflection(x), 0.0, upper, xtol=1e-15, rtol=1e-12))
 
 
 def build_vehicle(
