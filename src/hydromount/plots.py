@@ -327,6 +327,10 @@ VEHICLE_QUANTITY_AXIS = {
 }
 
 
+def _vehicle_style(model: str) -> dict:
+    return dict(VEHICLE_MODEL_STYLES.get(model, {"ls": "-", "lw": 1.0, "label": model}))
+
+
 def vehicle_spectra_figure(
     table: pd.DataFrame, models: list[str], quantity: str = "acceleration", title: str = "", freq_max_hz: float = 50.0
 ) -> plt.Figure:
@@ -347,7 +351,7 @@ def vehicle_spectra_figure(
         for model in models:
             curve = rows[(rows["model"] == model) & (rows["dof"] == dof)]
             curve = curve[(curve["freq_hz"] > 0) & (curve["freq_hz"] <= freq_max_hz)]
-            style = dict(VEHICLE_MODEL_STYLES.get(model, {"ls": "-", "lw": 1.0, "label": model}))
+            style = _vehicle_style(model)
             ax.plot(curve["freq_hz"], curve["mag_db"], **style)
         ax.set_title("transmitted force F_T" if dof == "mount" else dof.replace("_", " "))
         ax.set_ylabel(VEHICLE_QUANTITY_AXIS[quantity])
@@ -379,7 +383,7 @@ def transmitted_force_figure(
     force_time = time[(time["quantity"] == "transmitted_force") & time["model"].isin(models)]
     force_spectra = spectra[(spectra["quantity"] == "transmitted_force") & spectra["model"].isin(models)]
     for model in models:
-        style = dict(VEHICLE_MODEL_STYLES.get(model, {"ls": "-", "lw": 1.0, "label": model}))
+        style = _vehicle_style(model)
         record = force_time[force_time["model"] == model]
         t_end = record["t_s"].max()
         spacing = np.diff(np.sort(record["t_s"].unique())[:2])[0]
