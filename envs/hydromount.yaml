@@ -8,6 +8,7 @@ channels:
 dependencies:
   - python=3.11
   - numpy=2.4.6
+  - numba=0.68.1
   - scipy=1.17.1
   - pandas=3.1.2
   - matplotlib=3.11.2

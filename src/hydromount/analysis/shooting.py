@@ -1,0 +1,350 @@
+"""Periodic steady states on the rig by shooting: Newton on the period map of the compiled
+event-driven integrator (:mod:`hydromount.analysis.compiled`), with Floquet multipliers.
+
+The period map P takes the mount state at a period boundary (t = k T, where x = 0 and x' = X_a w) to
+the state one period later. A periodic steady state is a fixed point y = P(y); instead of waiting for
+the transient to decay (the reference, :func:`hydromount.analysis.rig.run_rig`), Newton's method
+solves P(y) - y = 0 with the Jacobian of P from finite differences. That Jacobian at the fixed point
+is the monodromy matrix: its eigenvalues are the Floquet multipliers, all inside the unit circle for a
+stable orbit. (Finite differences of the whole map include the jumps of the sensitivities at the
+switches, the saltation matrices, without writing them down.)
+
+Two directions are neutral, with a multiplier of exactly 1. Each model conserves one quantity: the
+fluid model the chambers' volume balance V_1(p_1) + C_2 p_2 - A_r x (V_1 the top chamber's volume
+change, the integral of C_1(p) dp), the approximate model its counterpart G(F_1) + x_ie + x_de - x
+(G the integral of dF / k_1(F)). Its value is set by where the sweep started (rest: 0) and it does
+matter: through the vacuum stage it shifts the mean pressure. So it is not left to Newton: p_2
+(fluid) or x_ie (approximate) is computed from it and the other states, and is no unknown. The other
+neutral direction is the split of the displaced volume between decoupler and track while the plate
+never reaches a stop (A14), which does not change K*: Newton steps are least-squares steps with it
+cut off, and multipliers within ``NEUTRAL_TOLERANCE`` of 1 are reported as neutral, not unstable.
+
+The unknowns are the first five mount states less the conserved quantity's dependent one, and less
+the two that a stop fixes (the gap coordinate and its rate) when the period boundary finds the plate
+at a stop. If Newton does not converge, or the
+orbit is not periodic at the forcing period, the steady state is sought as the reference does
+(period by period, subharmonics up to 8 periods, else an average over 40 periods), still compiled.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from hydromount.analysis import compiled as cc
+
+NEUTRAL_TOLERANCE = 1e-3
+RECOMPUTE_ABOVE = 0.85
+"""Multipliers from a Jacobian not taken at the orbit (the previous frequency's, updated by Broyden)
+are re-taken by finite differences at the orbit when any non-neutral one exceeds this in modulus, so
+that stability near the unit circle is never decided on an approximate monodromy."""
+"""Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """A periodic steady state of the rig, found by shooting."""
+
+    freq_hz: float
+    amplitude_pp_m: float
+    dynamic_stiffness: complex
+    """K* = F_T1 / X_1 [N/m], the first harmonic over the record (``repeat_periods`` periods)."""
+    state: np.ndarray
+    """Mount state (7) at the period boundary where the record starts."""
+    mode: str
+    repeat_periods: int
+    floquet_multipliers: np.ndarray
+    """Eigenvalues of the monodromy matrix of the ``repeat_periods``-period map (empty if the steady
+    state was found without Newton)."""
+    newton_iterations: int
+    periodic: bool
+    switches_per_period: float
+    energy_balance_error: float
+    open_fraction: float
+    """Share of the record with the plate free (256 samples per period)."""
+    periods_integrated: int
+    """Periods the integrator ran for this point, Newton's and the warm-up's included (the cost)."""
+    method: str = "shooting"
+
+    @property
+    def largest_multiplier(self) -> float:
+        """Largest modulus among the multipliers that are not neutral (0 if none)."""
+        mu = self.floquet_multipliers
+        neutral = np.abs(mu - 1.0) < NEUTRAL_TOLERANCE
+        return float(np.abs(mu[~neutral]).max()) if np.any(~neutral) else 0.0
+
+    @property
+    def stable(self) -> bool:
+        """All non-neutral Floquet multipliers inside the unit circle."""
+        return self.largest_multiplier < 1.0
+
+
+_EMPTY2 = np.zeros((1, 1))
+_EMPTY1 = np.zeros(1)
+_IDX = np.zeros(4, dtype=np.int64)
+
+
+def _log_cosh(u):
+    u = abs(u)
+    return u + np.log1p(np.exp(-2.0 * u)) - np.log(2.0)
+
+
+def _stage_integral(value, compliance, ratio, threshold, blend):
+    """The integral from 0 to ``value`` of compliance (1 + (ratio - 1) w(s)) ds, w the smooth
+    two-stage weight of :func:`hydromount.mounts.fluid.vacuum_stage_weight`."""
+    if ratio == 1.0:
+        return compliance * value
+    weight_integral = 0.5 * (value - blend * (_log_cosh((value - threshold) / blend) - _log_cosh(-threshold / blend)))
+    return compliance * (value + (ratio - 1.0) * weight_integral)
+
+
+class CompiledRig:
+    """The rig with a compiled mount model; ``model`` is the reference model it mirrors."""
+
+    def __init__(self, model, rtol: float = 1e-8, max_switches_per_period: int = 1000):
+        self.model = model
+        self.kind, self.p = cc.parameters_of(model)
+        self.rtol = rtol
+        self.max_switches = max_switches_per_period
+        self._h = 0.0
+        self.periods_integrated = 0
+        # The monodromy of the last steady state, (mode, repeat, Jacobian): the first chord Jacobian
+        # of the next point of a sweep (it changes little from one frequency to the next).
+        self._previous_jacobian = None
+
+    # -- one or more periods ---------------------------------------------------------------------
+
+    def _atol(self, amplitude_m: float, period_s: float) -> np.ndarray:
+        scale = self.model.state_scale(amplitude_m)
+        force = (self.model.rubber_stiffness_N_per_m + scale[5] / max(amplitude_m, 1e-30) ** 2) * amplitude_m
+        return self.rtol * np.concatenate([scale, [force * period_s, force * period_s]])
+
+    def run(self, z0, mode: int, freq_hz: float, amplitude_m: float, periods: float, t0_periods: float = 0,
+            sample_t=None):  # fmt: skip
+        """Integrate ``periods`` periods from t = ``t0_periods`` periods (either may be fractional:
+        a Poincare section at another phase); returns (z, mode, switches, impact loss, samples, sample
+        modes). ``sample_t`` are times relative to the start."""
+        omega = 2 * np.pi * freq_hz
+        period = 1.0 / freq_hz
+        drive = np.array([amplitude_m, omega])
+        sample_t = np.zeros(0) if sample_t is None else np.asarray(sample_t, dtype=float)
+        samples = np.zeros((sample_t.shape[0], cc.N_MOUNT + 2))
+        sample_modes = np.zeros(sample_t.shape[0], dtype=np.int64)
+        t0 = t0_periods * period
+        sample_t = sample_t + t0
+        z, mode, h, switches, loss, status = cc.integrate(
+            cc.RIG, self.kind, self.p, drive, _EMPTY2, _EMPTY2, _EMPTY1, _EMPTY1, _EMPTY2, _IDX,
+            t0, t0 + periods * period, np.asarray(z0, dtype=float), mode, self.rtol,
+            self._atol(amplitude_m, period), self._h, sample_t, samples, sample_modes,
+            int(np.ceil(self.max_switches * periods)), -1,
+        )  # fmt: skip
+        if status == 1:
+            from hydromount.analysis.hybrid import SwitchingError
+
+            raise SwitchingError(
+                f"more than {self.max_switches} decoupler switches per period at {freq_hz:g} Hz; "
+                "the event scheme does not make progress"
+            )
+        if status == 2:
+            raise RuntimeError(f"step size underflow at {freq_hz:g} Hz, X = {2e3 * amplitude_m:g} mm p-p")
+        self._h = h
+        self.periods_integrated += int(np.ceil(periods))
+        return z, mode, switches, loss, samples, sample_modes
+
+    # -- steady state ------------------------------------------------------------------------------
+
+    def _unknowns(self, mode: int) -> np.ndarray:
+        """Indices of the mount states Newton solves for at a period boundary in ``mode``."""
+        dependent = {1} if self.kind == cc.FLUID else {0}
+        if mode != cc.FREE:
+            dependent |= {3, 4} if self.kind == cc.FLUID else {2, 3}
+        return np.array([i for i in range(cc.N_PERIODIC) if i not in dependent])
+
+    def conserved(self, y: np.ndarray) -> float:
+        """The conserved quantity (module docstring) at a period boundary, where x = 0 [m^3 or m]."""
+        p = self.p
+        if self.kind == cc.FLUID:
+            return _stage_integral(y[0], p[3], p[5], p[4], p[6]) + p[7] * y[1]
+        return _stage_integral(y[4], 1.0 / p[2], p[10], p[9], p[11]) + y[0] + y[2]
+
+    def _complete(self, z: np.ndarray, invariant: float) -> np.ndarray:
+        """``z`` with its dependent state set so that the conserved quantity equals ``invariant``."""
+        p = self.p
+        z = z.copy()
+        if self.kind == cc.FLUID:
+            z[1] = (invariant - _stage_integral(z[0], p[3], p[5], p[4], p[6])) / p[7]
+        else:
+            z[0] = invariant - z[2] - _stage_integral(z[4], 1.0 / p[2], p[10], p[9], p[11])
+        return z
+
+    def steady_state(
+        self,
+        freq_hz: float,
+        amplitude_pp_m: float,
+        initial: tuple[np.ndarray, str] | None = None,
+        warmup_periods: int = 3,
+        tolerance: float | None = None,
+        max_iterations: int = 10,
+    ) -> SteadyState:
+        """The periodic steady state at (f, X p-p), from ``initial`` (a neighbour's state) or rest.
+        ``tolerance``: on |P(y) - y| in units of each state's scale (default 30 rtol: the
+        integration's own noise puts a floor near rtol under it)."""
+        amplitude = 0.5 * amplitude_pp_m
+        scale = self.model.state_scale(amplitude)[: cc.N_PERIODIC]
+        self.periods_integrated = 0
+        tolerance = 30 * self.rtol if tolerance is None else tolerance
+        if initial is None:
+            y, mode_name = self.model.initial_state()
+        else:
+            y, mode_name = np.array(initial[0], dtype=float), initial[1]
+        z = np.concatenate([np.asarray(y, dtype=float)[: cc.N_MOUNT], [0.0, 0.0]])
+        z[5:] = 0.0
+        mode = cc.MODE_CODES[mode_name]
+        # A neighbour's steady state is a good first guess as it is; from rest, let three periods pass.
+        # If the plate switches near the section t = 0, Newton cannot hold the mode there: then the
+        # section is moved a quarter or half period on (the phase), and the orbit carried back to t = 0.
+        attempts = [(0, 1, 0.0), (1, 1, 0.0)] if initial is not None else [(warmup_periods, 1, 0.0)]
+        attempts += [(0, 1, 0.25), (0, 1, 0.5), (0, 2, 0.0)]
+        done = 0
+        for warmup, repeat, phase in attempts:
+            for k in range(warmup):
+                z, mode, *_ = self.run(z, mode, freq_hz, amplitude, 1, done + k)
+            done += warmup
+            start, start_mode = z, mode
+            if phase:
+                start, start_mode, *_ = self.run(z, mode, freq_hz, amplitude, phase, done)
+            found = self._newton(start, start_mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase)
+            if found is None:
+                continue
+            z0, multipliers, iterations, last = found
+            state = self._record(z0, start_mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, True, last)
+            if phase:  # the state at t = 0 (mod T), where the next point of a sweep starts
+                boundary, boundary_mode, *_ = self.run(z0, start_mode, freq_hz, amplitude, repeat - phase, phase)
+                state = replace(state, state=boundary[: cc.N_MOUNT], mode=cc.MODE_NAMES[boundary_mode])
+            if state.stable:
+                return state
+            # An unstable orbit is not what a rig shows: let the integrator find the attractor.
+            break
+        self._previous_jacobian = None
+        return self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
+
+    def _newton(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase=0.0):
+        unknowns = self._unknowns(mode)
+        z = z.copy()
+        z[5:] = 0.0
+        invariant = self.conserved(z)
+        sample_t = repeat * np.arange(256 * repeat) / (256 * repeat * freq_hz)
+        last = {}
+
+        def residual(state, keep=False):
+            end, end_mode, switches, loss, _, modes = self.run(
+                state, mode, freq_hz, amplitude, repeat, phase, sample_t=sample_t if keep else None
+            )
+            if keep:  # the run from the final iterate is the record of the steady state
+                last.update(state=state, run=(end, switches, loss, modes))
+            return (end[unknowns] - state[unknowns]) / scale[unknowns], end_mode
+
+        def jacobian_at(state, r0):
+            jacobian = np.zeros((unknowns.size, unknowns.size))
+            for column, i in enumerate(unknowns):
+                step = 1e-5 * scale[i]  # well above the integration noise (~rtol), below the curvature
+                perturbed = state.copy()
+                perturbed[i] += step
+                perturbed = self._complete(perturbed, invariant)
+                jacobian[:, column] = (residual(perturbed)[0] - r0) / (step / scale[i])  # d r / d (z_i / scale_i)
+            return jacobian
+
+        r, end_mode = residual(z, keep=True)
+        previous = self._previous_jacobian
+        if (
+            previous is not None
+            and previous[0] == mode
+            and previous[1] == repeat
+            and previous[2].shape[0] == unknowns.size
+            and not phase
+        ):
+            jacobian, jacobian_point = previous[2], None
+        else:
+            jacobian, jacobian_point = jacobian_at(z, r), z.copy()
+        # Chord iterations with Broyden's rank-one updates: the Jacobian is kept while the residual falls
+        # at least fourfold per step, and re-taken by finite differences when it does not.
+        exact = jacobian_point is not None
+        for iteration in range(1, max_iterations + 1):
+            norm = np.abs(r).max()
+            if norm < tolerance and end_mode == mode:
+                # The monodromy at the orbit itself if the Jacobian in hand was not taken there and
+                # the orbit may be near the stability limit; otherwise the updated one is close enough.
+                near_orbit = exact and np.abs((z[unknowns] - jacobian_point[unknowns]) / scale[unknowns]).max() <= 1e-4
+                multipliers = np.linalg.eigvals(jacobian + np.eye(unknowns.size))
+                moduli = np.abs(multipliers[np.abs(multipliers - 1.0) >= NEUTRAL_TOLERANCE])
+                if not near_orbit and (moduli.size == 0 or moduli.max() > RECOMPUTE_ABOVE):
+                    jacobian = jacobian_at(z, r)
+                    multipliers = np.linalg.eigvals(jacobian + np.eye(unknowns.size))
+                self._previous_jacobian = (mode, repeat, jacobian) if not phase else None
+                return z, multipliers, iteration - 1, last["run"]
+            # Least squares with the neutral direction (a singular value ~ 0) cut off.
+            delta, *_ = np.linalg.lstsq(jacobian, -r, rcond=1e-7)
+            damping = 1.0
+            for _ in range(4):
+                trial = self._complete(z, invariant)
+                trial[unknowns] += damping * delta * scale[unknowns]
+                trial = self._complete(trial, invariant)
+                r_trial, trial_mode = residual(trial, keep=True)
+                if np.abs(r_trial).max() < norm:
+                    break
+                damping *= 0.5
+            if np.abs(r_trial).max() > 0.25 * norm:
+                jacobian, jacobian_point, exact = jacobian_at(trial, r_trial), trial.copy(), True
+            else:
+                step = (trial[unknowns] - z[unknowns]) / scale[unknowns]
+                jacobian = jacobian + np.outer(r_trial - r - jacobian @ step, step) / (step @ step)
+            z, r, end_mode = trial, r_trial, trial_mode
+        return None
+
+    def _by_waiting(self, z, mode, freq_hz, amplitude_pp_m, start_period, scale, max_periods=150,
+                    tolerance=1e-5, max_subharmonic=8, average_periods=40):  # fmt: skip
+        """The reference's criterion (period-end states repeating after m periods, twice in a row)."""
+        from hydromount.analysis.rig import _repeat_length
+
+        amplitude = 0.5 * amplitude_pp_m
+        history = [(z[: cc.N_PERIODIC] / scale, cc.MODE_NAMES[mode])]
+        for k in range(start_period, max_periods):
+            z, mode, *_ = self.run(z, mode, freq_hz, amplitude, 1, k)
+            history.append((z[: cc.N_PERIODIC] / scale, cc.MODE_NAMES[mode]))
+            repeat = _repeat_length(history, tolerance, max_subharmonic)
+            if repeat:
+                return self._record(z, mode, freq_hz, amplitude_pp_m, repeat, np.zeros(0), 0, True)
+        return self._record(z, mode, freq_hz, amplitude_pp_m, average_periods, np.zeros(0), 0, False)
+
+    def _record(
+        self, z0, mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, periodic, run=None
+    ) -> SteadyState:
+        """The steady state from the run of ``repeat`` periods from ``z0`` (done here unless given)."""
+        amplitude = 0.5 * amplitude_pp_m
+        start = z0.copy()
+        start[5:] = 0.0
+        period = 1.0 / freq_hz
+        if run is None:
+            sample_t = repeat * period * np.arange(256 * repeat) / (256 * repeat)
+            end, _, switches, loss, _, modes = self.run(start, mode, freq_hz, amplitude, repeat, sample_t=sample_t)
+        else:
+            end, switches, loss, modes = run
+        fourier = end[cc.N_MOUNT] - 1j * end[cc.N_MOUNT + 1]
+        stiffness = fourier / (-0.5j * amplitude * repeat * period)
+        work, dissipated = end[5], end[6]
+        return SteadyState(
+            freq_hz=freq_hz,
+            amplitude_pp_m=amplitude_pp_m,
+            dynamic_stiffness=complex(stiffness),
+            state=start[: cc.N_MOUNT],
+            mode=cc.MODE_NAMES[mode],
+            repeat_periods=repeat,
+            floquet_multipliers=multipliers,
+            newton_iterations=iterations,
+            periodic=periodic,
+            switches_per_period=switches / repeat,
+            energy_balance_error=float((work - dissipated - loss) / work),
+            open_fraction=float(np.mean(modes == cc.FREE)),
+            periods_integrated=self.periods_integrated,
+        )
