@@ -24,9 +24,10 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $@
 
-# Cost per steady-state point of the non-linear mount rig, as ratios to a linear reference.
+# The fast solvers against the reference on the Fig. 8 grid, and the pipeline both ways (ratios
+# measured in one run; about half an hour, most of it the reference).
 bench: $(STAMP)
-	$(BIN)/python tools/benchmark_rig.py
+	$(BIN)/hydromount bench --pipeline
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests

@@ -213,6 +213,7 @@ rule fig8_sweep:
         grid=lambda wildcards: "--freq-min-hz {freq_min_hz} --freq-max-hz {freq_max_hz} --freq-step-hz {freq_step_hz}".format(
             **config["fig8"]
         ),
+        solver=config["solvers"]["rig"],
     log:
         "logs/fig8_sweep_{model}_{amplitude}mm.log",
     benchmark:
@@ -220,7 +221,7 @@ rule fig8_sweep:
     conda:
         "envs/hydromount.yaml"
     shell:
-        "{params.hydromount} stiffness --mount {input.mount} --label {wildcards.model}"
+        "{params.hydromount} stiffness --mount {input.mount} --label {wildcards.model} --solver {params.solver}"
         " --amplitude-pp-mm {wildcards.amplitude} {params.grid} --out {output} 2> {log}"
 
 
@@ -453,6 +454,7 @@ rule vehicle_response:
             " --sample-rate-hz {sample_rate_hz} --window {window}"
         ).format(**config["fig9"]),
         rtol=FIG10["rtol"],
+        solver=config["solvers"]["vehicle"],
     log:
         "logs/vehicle_response_{model}.log",
     benchmark:
@@ -461,7 +463,7 @@ rule vehicle_response:
         "envs/hydromount.yaml"
     shell:
         "{params.hydromount} vehicle --vehicle {input.vehicle} --mount {input.mount} --label {wildcards.model}"
-        " {params.variant} --force-dof engine {params.settings} --rtol {params.rtol}"
+        " {params.variant} --force-dof engine {params.settings} --rtol {params.rtol} --solver {params.solver}"
         " --spectra-out {output.spectra} --time-out {output.time} --harmonics-out {output.harmonics} 2> {log}"
 
 

@@ -51,6 +51,13 @@ properties:
       window: {enum: [end_taper, rectangular, hann]}
     required: [force_amplitude_n, force_freq_hz, duration_s, sample_rate_hz, window]
     additionalProperties: false
+  solvers:
+    type: object
+    properties:
+      rig: {enum: [shooting, reference]}
+      vehicle: {enum: [compiled, reference]}
+    required: [rig, vehicle]
+    additionalProperties: false
   fig10:
     type: object
     properties:
@@ -73,5 +80,5 @@ properties:
           additionalProperties: false
     required: [reference, figure_models, other_models, rtol, models]
     additionalProperties: false
-required: [vehicle, mounts, paper_results, replication_notes, direct_inversion_amplitude_pp_mm, fig4, fig7, fig8, fig9, fig10]
+required: [vehicle, mounts, solvers, paper_results, replication_notes, direct_inversion_amplitude_pp_mm, fig4, fig7, fig8, fig9, fig10]
 additionalProperties: false

@@ -10,6 +10,12 @@ mounts:
   approximate: params/mount_D_approximate.yaml
   approximate_flow_law: params/mount_D_approximate_flow_law.yaml
 direct_inversion_amplitude_pp_mm: 2.0
+# Steady-state and time-domain solvers of the non-linear mounts: the fast paths (Newton shooting on
+# the compiled event-driven integrator; the compiled vehicle integrator) or the scipy references that
+# the tests hold them to. `hydromount bench` times the pipeline with each.
+solvers:
+  rig: shooting       # or: reference
+  vehicle: compiled   # or: reference
 paper_results: data/paper_results.yaml
 replication_notes: data/replication_notes.yaml
 # Fig. 7: rig waveforms of both non-linear models.

@@ -383,3 +383,21 @@ def test_concat_where_matches_numbers_and_refuses_values_no_row_has(tmp_path, ca
     out.unlink()
     assert main(["concat", "--where", "quantity=c", "--out", str(out), str(table)]) == EXIT_BAD_INPUT
     assert "no row has it" in capsys.readouterr().err and not out.exists()
+
+
+def test_bench_prints_ratios_and_deviations_on_a_small_grid(tmp_path, capsys):
+    """The benchmark's output, not its timings (never asserted): per model and solver the seconds per
+    point, the ratio to the reference and the deviation from it, which must be within the 0.5 %."""
+    import pandas as pd
+
+    out = tmp_path / "bench.csv"
+    arguments = ["bench", "--config", str(REPO / "config" / "config.yaml"), "--amplitude-pp-mm", "2"]
+    assert main([*arguments, "--freq-step-hz", "24.5", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "ratio_to_reference" in printed and "times faster than the reference per point" in printed
+    table = pd.read_csv(out)
+    grid = table[table["benchmark"] == "grid"]
+    assert set(grid["solver"]) == {"shooting", "reference", "harmonic_balance"}
+    assert set(grid["model"]) == {"fluid", "approximate", "fluid_fixed"}
+    assert (grid["max_rel_magnitude_difference"] < 5e-3).all()
+    assert set(table.loc[table["benchmark"] == "scaling", "points"]) == {50, 200, 800}

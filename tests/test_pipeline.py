@@ -82,7 +82,7 @@ def _snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
 def built(tmp_path_factory) -> Path:
     workdir = tmp_path_factory.mktemp("pipeline") / "repo"
     shutil.copytree(REPO, workdir, ignore=_IGNORE)
-    # The Fig. 8 grid is reduced for CI (tests/config_ci.yaml); make all runs the full one.
+    # tests/config_ci.yaml holds CI overrides (none at present: the full pipeline takes about a minute).
     run = _snakemake(workdir, "--cores", "2", "--configfile", str(workdir / "tests" / "config_ci.yaml"))
     assert run.returncode == 0, run.stderr[-4000:]
     report = _snakemake(

@@ -216,7 +216,11 @@ def cmd_stiffness(args) -> None:
 
         label = args.label or spec.type
         amplitudes_m = [a * 1e-3 for a in args.amplitude_pp_mm]
-        write_csv(_rig_errors(lambda: stiffness_sweep(spec, freq_hz, amplitudes_m, label), args.mount), args.out)
+        try:
+            sweep = _rig_errors(lambda: stiffness_sweep(spec, freq_hz, amplitudes_m, label, args.solver), args.mount)
+        except ValueError as exc:
+            raise UsageError(f"{args.mount}: --solver {args.solver}: {exc}") from None
+        write_csv(sweep, args.out)
         return
     write_csv(stiffness_table(args.mount, freq_hz, args.amplitude_pp_mm), args.out)
 
@@ -387,6 +391,7 @@ def cmd_vehicle(args) -> None:
             args.rtol,
             progress,
             args.harmonic_periods,
+            args.solver,
         )
     except (SwitchingError, RuntimeError) as exc:
         raise UsageError(f"{args.mount}: {exc}") from None
@@ -500,6 +505,53 @@ def cmd_concat(args) -> None:
             raise UsageError(f"--where {column}={value}: no row has it; values of {column} include: {present}")
         table = table[keep]
     write_csv(table, args.out)
+
+
+def cmd_bench(args) -> None:
+    import pandas as pd
+
+    from hydromount.io import write_csv
+    from hydromount.params import load_mount, read_yaml_mapping
+    from hydromount.studies.bench import grid_benchmark, pipeline_benchmark, scaling_benchmark
+    from hydromount.studies.responses import frequency_grid
+
+    config = read_yaml_mapping(args.config)
+    try:
+        grid = config["fig8"]
+        mounts = {kind: Path(config["mounts"][kind]) for kind in ("fluid", "approximate")}
+        fluid = load_mount(mounts["fluid"])
+        cases = {
+            "fluid": (fluid, ("shooting", "reference")),
+            "approximate": (load_mount(mounts["approximate"]), ("shooting", "reference")),
+            "fluid_fixed": (
+                fluid.model_copy(update={"decoupler": "fixed"}),
+                ("shooting", "harmonic_balance", "reference"),
+            ),
+        }
+        amplitudes = [a * 1e-3 for a in (args.amplitude_pp_mm or grid["amplitudes_pp_mm"])]
+        freq_hz = frequency_grid(grid["freq_min_hz"], grid["freq_max_hz"], args.freq_step_hz or grid["freq_step_hz"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"{args.config}: fig8/mounts: {exc}") from None
+    pd.set_option("display.width", 160)
+    print(f"Fig. 8 grid: {len(amplitudes)} amplitudes x {len(freq_hz)} frequencies per model")
+    tables = {"grid": grid_benchmark(cases, freq_hz, amplitudes)}
+    print(tables["grid"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    paper = tables["grid"][tables["grid"]["model"].isin(["fluid", "approximate"])]
+    fast = paper[paper["solver"] != "reference"]
+    best = fast.groupby("solver")["ratio_to_reference"].min()
+    print(
+        f"Fig. 8 models: the fastest path, {best.idxmax()}, is {best.max():.0f} times faster than the reference "
+        "per point on the slower of the two models"
+    )
+    print("cost of the fastest path against the number of points (fluid, 2 mm p-p):")
+    tables["scaling"] = scaling_benchmark(mounts["fluid"])
+    print(tables["scaling"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if args.pipeline:
+        print("whole pipeline (snakemake --forceall, fresh copy):")
+        tables["pipeline"] = pipeline_benchmark(args.cores)
+        print(tables["pipeline"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if args.out:
+        write_csv(pd.concat([t.assign(benchmark=name) for name, t in tables.items()], ignore_index=True), args.out)
 
 
 def cmd_replicate(args) -> None:
@@ -657,6 +709,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="peak-to-peak excitation [mm]; repeatable (default: 2)",
     )
     p.add_argument("--label", default="", help="model label (fluid/approximate mounts; default: the mount type)")
+    p.add_argument(
+        "--solver",
+        choices=("shooting", "reference", "harmonic_balance"),
+        default="shooting",
+        help="fluid/approximate mounts: Newton shooting on the compiled integrator (default), the scipy "
+        "reference that waits for the transient to decay, or harmonic balance (fixed decoupler only)",
+    )
     csv_output(p)
     p.set_defaults(run=cmd_stiffness)
 
@@ -783,6 +842,12 @@ def build_parser() -> argparse.ArgumentParser:
         "in the vehicle with the coupled linear mount, found by iteration)",
     )
     p.add_argument("--rtol", type=float, default=1e-8, help="integrator tolerance (default: %(default)s)")
+    p.add_argument(
+        "--solver",
+        choices=("compiled", "reference"),
+        default="compiled",
+        help="non-linear mounts: the compiled event-driven integrator (default) or scipy's Radau reference",
+    )
     p.add_argument("--harmonic-periods", type=int, default=20, help="periods for the harmonics (default: %(default)s)")
     p.add_argument("--quiet", action="store_true", help="no progress line on stderr")
     p.add_argument("--spectra-out", required=True, help="CSV of the spectra")
@@ -831,6 +896,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_plot_transmitted_force)
 
     p = sub.add_parser(
+        "bench",
+        help="time the fast steady-state solvers against the reference (ratios measured in one run)",
+        description="Sweep the Fig. 8 grid (fluid and approximate model) with the reference and the fast "
+        "solvers and print seconds per point, the ratio to the reference and the largest deviation from it; "
+        "the fast path's cost for 50, 200 and 800 points; and, with --pipeline, the whole pipeline "
+        "(snakemake --forceall in a copy of the repository) with the fast and with the reference solvers.",
+    )
+    p.add_argument("--config", default="config/config.yaml", help="pipeline config (default: %(default)s)")
+    p.add_argument("--amplitude-pp-mm", type=float, action="append", help="amplitudes (default: the config's)")
+    p.add_argument("--freq-step-hz", type=float, help="frequency step (default: the config's)")
+    p.add_argument("--pipeline", action="store_true", help="also time the whole pipeline both ways (slow)")
+    p.add_argument("--cores", type=int, default=2, help="cores for the pipeline runs (default: %(default)s)")
+    p.add_argument("--out", help="also write every table to this CSV")
+    p.set_defaults(run=cmd_bench)
+
+    p = sub.add_parser(
         "replicate",
         help="paper vs replication table",
         description="Compare every printed number with the replicated one.",
@@ -856,7 +937,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    if getattr(args, "amplitude_pp_mm", "") is None:
+    if args.command == "stiffness" and args.amplitude_pp_mm is None:
         args.amplitude_pp_mm = [2.0]
     if getattr(args, "pair", "") is None:
         args.pair = ["engine:engine"]

@@ -255,7 +255,9 @@ def nonlinear_time_response(
 
 def energy_residuals(system: VehicleWithClearanceMount, z0, t_s, states, impacts) -> tuple[np.ndarray, float]:
     """W_e - dE_stored - dissipation - impact losses [J] from the start state ``z0`` to each sample,
-    and the energy scale it is measured against (the larger of the work and the largest stored energy)."""
+    and the energy scale it is measured against (the larger of the work and the largest stored energy).
+    ``impacts``: (time, energy lost) of every impact, or an array of the losses accumulated by each
+    sample."""
     names = system.state_names
     work_at = names.index("engine_work_J")
     vehicle_loss_at = names.index("vehicle_dissipated_J")
@@ -266,14 +268,18 @@ def energy_residuals(system: VehicleWithClearanceMount, z0, t_s, states, impacts
         return system.vehicle_energy(z) + system.mount.stored_energy(system.mount_state(z), x)
 
     e0 = stored(z0)
-    impact_t = np.array([t for t, _ in impacts])
-    impact_lost = np.cumsum([lost for _, lost in impacts])
+    accumulated = isinstance(impacts, np.ndarray)
+    impact_t = np.array([] if accumulated else [t for t, _ in impacts])
+    impact_lost = np.cumsum([] if accumulated else [lost for _, lost in impacts])
     residuals, largest_stored = np.zeros(len(t_s)), 0.0
     for k, (t, z) in enumerate(zip(t_s, states, strict=True)):
         e = stored(z)
         largest_stored = max(largest_stored, e)
-        count = int(np.searchsorted(impact_t, t, side="right"))
-        lost = impact_lost[count - 1] if count else 0.0
+        if accumulated:
+            lost = impacts[k]
+        else:
+            count = int(np.searchsorted(impact_t, t, side="right"))
+            lost = impact_lost[count - 1] if count else 0.0
         dissipated = z[vehicle_loss_at] - z0[vehicle_loss_at] + z[mount_loss_at] - z0[mount_loss_at]
         residuals[k] = (z[work_at] - z0[work_at]) - (e - e0) - dissipated - lost
     work = abs(states[-1][work_at] - z0[work_at])
@@ -285,9 +291,87 @@ def _energy_balance_error(system, z0, t_s, states, impacts) -> float:
     return float(np.abs(residuals).max() / scale)
 
 
-def time_response(network: Network, force: HarmonicForce, t_s, **integration) -> VehicleTimeResponse:
-    """The vehicle's response to ``force`` from rest: exact for a linear network, event-driven
-    integration (``integration``: rtol, method, chunk_s, progress) for a non-linear mount."""
-    if network.clearance_elements:
+def compiled_time_response(
+    network: Network,
+    force: HarmonicForce,
+    t_s,
+    rtol: float = 1e-8,
+    chunk_s: float = 1.0,
+    progress: Callable[[float, float], None] | None = None,
+    max_switches: int = 1_000_000,
+) -> VehicleTimeResponse:
+    """The same response as :func:`nonlinear_time_response`, by the compiled event-driven
+    Dormand-Prince integrator of :mod:`hydromount.analysis.compiled` (explicit: the mount's fastest
+    mode, the free decoupler's ~1 kHz, sets the step; no Jacobian is needed)."""
+    from hydromount.analysis import compiled as cc
+    from hydromount.analysis.hybrid import SwitchingError
+
+    t_s = np.asarray(t_s, dtype=float)
+    system = VehicleWithClearanceMount(network, force)
+    kind, p = cc.parameters_of(system.mount)
+    n = system.n
+    idx = np.array([n, system.i_a, system.i_b, system.i_force], dtype=np.int64)
+    drive = np.array([force.amplitude_N, 2 * np.pi * force.freq_hz, force.phase_rad])
+    z0, mode_name = system.initial_state()
+    z = np.append(z0, 0.0)  # + the accumulated impact losses
+    loss_index = z.size - 1
+    atol = rtol * np.append(system.state_scale(), system.state_scale()[-1])
+    mode, h, switches = cc.MODE_CODES[mode_name], 0.0, 0
+    samples = np.zeros((t_s.size, z.size))
+    sample_modes = np.zeros(t_s.size, dtype=np.int64)
+    edges = np.append(np.arange(t_s[0], t_s[-1], chunk_s), t_s[-1])
+    arrays = (system.minv_c, system.minv_k, system.force_column, system.mount_column, network.damping_matrix, idx)
+    for k, (start, end) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
+        last = k == len(edges) - 2
+        inside = np.flatnonzero((t_s >= start) & ((t_s < end) | last))
+        chunk_samples = np.zeros((inside.size, z.size))
+        chunk_modes = np.zeros(inside.size, dtype=np.int64)
+        z, mode, h, count, _, status = cc.integrate(
+            cc.VEHICLE, kind, p, drive, *arrays, start, end, z, mode, rtol, atol, h, t_s[inside],
+            chunk_samples, chunk_modes, max_switches, loss_index,
+        )  # fmt: skip
+        if status == 1:
+            raise SwitchingError(f"more than {max_switches} decoupler switches before t = {end:.6g} s")
+        if status == 2:
+            raise RuntimeError(f"step size underflow before t = {end:.6g} s")
+        samples[inside], sample_modes[inside] = chunk_samples, chunk_modes
+        switches += count
+        if progress is not None:
+            progress(end - t_s[0], t_s[-1] - t_s[0])
+    rates = np.zeros_like(samples)
+    forces = np.zeros(t_s.size)
+    cc.sample_rates(cc.VEHICLE, kind, p, drive, *arrays, t_s, samples, sample_modes, rates, forces)
+    states = samples[:, :-1]
+    mount_states = states[:, system.mount_slice]
+    residuals, scale = energy_residuals(system, z0, t_s, states, samples[:, -1].copy())
+    return VehicleTimeResponse(
+        t_s,
+        network.dof_names,
+        states[:, :n],
+        states[:, n : 2 * n],
+        rates[:, n : 2 * n],
+        forces,
+        mount_state_names=system.mount.state_names,
+        mount_states=mount_states,
+        modes=np.array([cc.MODE_NAMES[m] for m in sample_modes]),
+        switches=switches,
+        energy_balance_error=float(np.abs(residuals).max() / scale),
+    )
+
+
+SOLVERS = ("compiled", "reference")
+"""Time integrators of a non-linear vehicle: the compiled event-driven Dormand-Prince (fast) and the
+scipy Radau reference."""
+
+
+def time_response(network: Network, force: HarmonicForce, t_s, solver: str = "compiled", **integration):
+    """The vehicle's response to ``force`` from rest: exact for a linear network; for a non-linear
+    mount event-driven integration (``integration``: rtol, chunk_s, progress) by ``solver``."""
+    if not network.clearance_elements:
+        return linear_time_response(network, force, t_s)
+    if solver == "compiled":
+        integration.pop("method", None)
+        return compiled_time_response(network, force, t_s, **integration)
+    if solver == "reference":
         return nonlinear_time_response(network, force, t_s, **integration)
-    return linear_time_response(network, force, t_s)
+    raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")

@@ -45,18 +45,95 @@ def rig_model(spec, amplitude_pp_m: float):
     raise TypeError(f"mount type {spec.type!r} has no rig model; use a fluid or approximate mount")
 
 
-def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str) -> pd.DataFrame:
+RIG_SOLVERS = ("shooting", "reference", "harmonic_balance")
+"""Steady-state solvers on the rig: Newton shooting on the compiled integrator (fast), waiting for
+the transient to decay with scipy's Radau (the reference, the oracle of the tests), and harmonic
+balance (smooth models only: the fluid model with a fixed decoupler)."""
+HARMONIC_BALANCE_HARMONICS = 40
+"""Harmonics of the balance in a sweep: within 0.07 % in abs(K*) and 0.1 deg of shooting at 3 mm
+(the vacuum stage's sharp knee needs them; 20 give 0.5 %, tests/test_fast_solvers.py)."""
+
+
+def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "shooting") -> pd.DataFrame:
     """K*(f, X) on the rig. Each amplitude is swept up in frequency, each point starting from the
     previous point's steady state (continuation: shorter transients, same answer)."""
+    if solver not in RIG_SOLVERS:
+        raise ValueError(f"solver must be one of {RIG_SOLVERS}, got {solver!r}")
     rows = []
     for amplitude in amplitudes_pp_m:
         model = rig_model(spec, amplitude)
         previous = None
+        if solver == "harmonic_balance":
+            rows += _balance_sweep(model, freq_hz, amplitude, label)
+            continue
+        if solver == "shooting":
+            from hydromount.analysis.shooting import CompiledRig
+
+            rig = CompiledRig(model)
         for freq in freq_hz:
+            if solver == "shooting":
+                state = rig.steady_state(float(freq), float(amplitude), initial=previous)
+                previous = (state.state, state.mode)
+                rows.append(_shooting_row(label, state))
+                continue
             result = run_rig(model, float(freq), float(amplitude), initial=previous)
             previous = (result.final_state, result.final_mode)
             rows.append(_stiffness_row(label, result))
     return pd.DataFrame(rows)
+
+
+def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
+    from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
+
+    if not isinstance(model, FluidMountModel) or not model.fixed:
+        raise ValueError("harmonic balance needs a smooth model: the fluid mount with 'decoupler: fixed'")
+    balance = FixedDecouplerBalance(model, HARMONIC_BALANCE_HARMONICS)
+    rows, previous = [], None
+    for freq in freq_hz:
+        solution = balance.solve(float(freq), float(amplitude), initial=previous)
+        previous = solution.coefficients
+        k = solution.dynamic_stiffness
+        rows.append(
+            {
+                "model": label,
+                "amplitude_pp_mm": amplitude * 1e3,
+                "freq_hz": float(freq),
+                "re_N_per_m": k.real,
+                "im_N_per_m": k.imag,
+                "magnitude_N_per_m": abs(k),
+                "loss_angle_deg": float(np.degrees(np.angle(k))),
+                "periods_to_steady_state": 0,
+                "periodic": True,
+                "repeat_periods": 1,
+                "switches_per_period": 0.0,
+                "energy_balance_error": np.nan,
+                "decoupler_open_fraction": 0.0,
+                "largest_floquet_multiplier": np.nan,
+                "stable": pd.NA,
+            }
+        )
+    return rows
+
+
+def _shooting_row(label: str, state) -> dict:
+    k = state.dynamic_stiffness
+    return {
+        "model": label,
+        "amplitude_pp_mm": state.amplitude_pp_m * 1e3,
+        "freq_hz": state.freq_hz,
+        "re_N_per_m": k.real,
+        "im_N_per_m": k.imag,
+        "magnitude_N_per_m": abs(k),
+        "loss_angle_deg": float(np.degrees(np.angle(k))),
+        "periods_to_steady_state": state.periods_integrated,
+        "periodic": state.periodic,
+        "repeat_periods": state.repeat_periods,
+        "switches_per_period": state.switches_per_period,
+        "energy_balance_error": state.energy_balance_error,
+        "decoupler_open_fraction": state.open_fraction,
+        "largest_floquet_multiplier": state.largest_multiplier,
+        "stable": state.stable,
+    }
 
 
 def _stiffness_row(label: str, result: RigResult) -> dict:
@@ -75,6 +152,8 @@ def _stiffness_row(label: str, result: RigResult) -> dict:
         "switches_per_period": result.switches_per_period,
         "energy_balance_error": result.energy_balance_error,
         "decoupler_open_fraction": float(np.mean(result.modes == FREE)),
+        "largest_floquet_multiplier": np.nan,  # the reference does not compute them
+        "stable": pd.NA,
     }
 
 

@@ -115,10 +115,12 @@ def run_vehicle(
     settings: SpectrumSettings,
     rtol: float = 1e-8,
     progress: Callable[[float, float], None] | None = None,
+    solver: str = "compiled",
 ) -> VehicleTimeResponse:
-    """The time response over the settings' record (exact, or integrated for a non-linear mount)."""
+    """The time response over the settings' record (exact, or integrated for a non-linear mount by
+    ``solver``: "compiled" or the scipy "reference", :data:`hydromount.analysis.vehicle_time.SOLVERS`)."""
     if network.clearance_elements:
-        return time_response(network, force, settings.times_s(), rtol=rtol, progress=progress)
+        return time_response(network, force, settings.times_s(), solver, rtol=rtol, progress=progress)
     return time_response(network, force, settings.times_s())
 
 
@@ -230,11 +232,12 @@ def vehicle_tables(
     rtol: float = 1e-8,
     progress: Callable[[float, float], None] | None = None,
     harmonic_periods: int = 20,
+    solver: str = "compiled",
 ) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
     """One run of the vehicle: (time histories, spectra, steady-state harmonics) as tidy tables,
     each with a ``model`` column holding ``label``."""
     network = build_vehicle(vehicle_file, mount_file, force, variant, nominal_amplitude_pp_m)
-    response = run_vehicle(network, force, settings, rtol, progress)
+    response = run_vehicle(network, force, settings, rtol, progress, solver)
     harmonics = steady_harmonics(response, network, force, harmonic_periods)
     harmonics.insert(0, "model", label)
     harmonics["energy_balance_error"] = response.energy_balance_error

@@ -1,0 +1,117 @@
+"""`hydromount bench`: the fast steady-state paths against the reference, timed in one run.
+
+Three measurements, each a ratio between methods measured in the same process (or the same session)
+on the same machine, so that a shared, noisy machine changes both sides alike:
+
+1. the Fig. 8 grid (fluid and approximate model, the config's amplitudes and frequencies), swept with
+   the reference (scipy Radau, waiting for periodicity) and with each fast path: seconds per point,
+   the ratio to the reference, and the largest deviation from it in |K*| and loss angle; and the
+   same grid for the fluid model with its decoupler fixed, the smooth model where harmonic balance
+   applies too;
+2. the cost of the fastest path for 50, 200 and 800 points (it should grow linearly);
+3. the whole pipeline, `snakemake --forceall`, in a copy of the repository with the fast and with the
+   reference solvers (config ``solvers``).
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hydromount.params import load_mount
+from hydromount.studies.nonlinear_mounts import stiffness_sweep
+
+REPO = Path(__file__).resolve().parents[3]
+
+
+def _sweep(spec, freq_hz, amplitudes_pp_m, solver: str, label: str = "") -> tuple[pd.DataFrame, float]:
+    start = time.perf_counter()
+    table = stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label or spec.type, solver)
+    return table, time.perf_counter() - start
+
+
+def grid_benchmark(
+    cases: dict[str, tuple], freq_hz, amplitudes_pp_m, say: Callable[[str], None] = print
+) -> pd.DataFrame:
+    """Seconds per point and deviation from the reference for each model and solver (one row each).
+    ``cases`` maps a label to (mount spec, solvers), the solvers including "reference"."""
+    rows = []
+    for label, (spec, solvers) in cases.items():
+        if "shooting" in solvers:  # compile (or load the compiled cache) before any clock starts
+            stiffness_sweep(spec, freq_hz[:2], amplitudes_pp_m[:1], label, "shooting")
+        tables, seconds = {}, {}
+        for solver in solvers:
+            table, seconds[solver] = _sweep(spec, freq_hz, amplitudes_pp_m, solver, label)
+            tables[solver] = table.set_index(["amplitude_pp_mm", "freq_hz"])
+            say(f"  {label:12s} {solver:10s} {len(table)} points in {seconds[solver]:8.1f} s")
+        reference = tables["reference"]
+        for solver in solvers:
+            found = tables[solver]
+            rows.append(
+                {
+                    "model": label,
+                    "solver": solver,
+                    "points": len(found),
+                    "seconds": seconds[solver],
+                    "s_per_point": seconds[solver] / len(found),
+                    "ratio_to_reference": seconds["reference"] / seconds[solver],
+                    "max_rel_magnitude_difference": float(
+                        (found["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs().max()
+                    ),
+                    "max_loss_angle_difference_deg": float(
+                        (found["loss_angle_deg"] - reference["loss_angle_deg"]).abs().max()
+                    ),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def scaling_benchmark(mount_file: Path, counts=(50, 200, 800), amplitude_pp_m: float = 2e-3, solver: str = "shooting"):
+    """Seconds per point of ``solver`` for grids of ``counts`` frequencies over 1-50 Hz."""
+    spec = load_mount(mount_file)
+    stiffness_sweep(spec, np.array([5.0, 6.0]), [amplitude_pp_m], "warm-up", solver)
+    rows = []
+    for count in counts:
+        freq_hz = np.linspace(1.0, 50.0, count)
+        _, seconds = _sweep(spec, freq_hz, [amplitude_pp_m], solver)
+        rows.append({"points": count, "seconds": seconds, "s_per_point": seconds / count})
+    return pd.DataFrame(rows)
+
+
+def pipeline_benchmark(cores: int = 2, say: Callable[[str], None] = print) -> pd.DataFrame:
+    """Wall time of `snakemake --forceall` with the fast and with the reference solvers, each in a
+    fresh copy of the repository (no results, no cache)."""
+    rows = []
+    for label, solvers in (("fast", {"rig": "shooting", "vehicle": "compiled"}), ("reference", None)):
+        solvers = solvers or {"rig": "reference", "vehicle": "reference"}
+        with tempfile.TemporaryDirectory(prefix="hydromount-bench-") as tmp:
+            work = Path(tmp) / "repo"
+            shutil.copytree(
+                REPO,
+                work,
+                ignore=shutil.ignore_patterns(
+                    ".venv", ".git", ".snakemake", "logs", "benchmarks", "results", "figures", ".*_cache", ".hypothesis"
+                ),
+            )
+            override = work / "bench_solvers.yaml"
+            override.write_text(f"solvers: {{rig: {solvers['rig']}, vehicle: {solvers['vehicle']}}}\n")
+            command = [sys.executable, "-m", "snakemake", "--forceall", "--cores", str(cores), "--quiet"]
+            command += ["--configfile", "config/config.yaml", str(override)]
+            start = time.perf_counter()
+            done = subprocess.run(command, cwd=work, capture_output=True, text=True)
+            seconds = time.perf_counter() - start
+            if done.returncode != 0:
+                raise RuntimeError(f"snakemake with the {label} solvers failed:\n{done.stderr[-2000:]}")
+        rows.append({"solvers": label, "rig": solvers["rig"], "vehicle": solvers["vehicle"], "seconds": seconds})
+        say(f"  pipeline, {label} solvers: {seconds:.1f} s")
+    table = pd.DataFrame(rows)
+    table["ratio_to_reference"] = table.loc[table["solvers"] == "reference", "seconds"].iloc[0] / table["seconds"]
+    return table

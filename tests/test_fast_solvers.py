@@ -1,0 +1,185 @@
+"""The fast paths against the reference: the compiled equations against the Python models, Newton
+shooting against waiting for the transient (scipy Radau), Floquet stability against the time
+integrator, and the compiled vehicle integrator against the reference one. Accuracy only; the speed
+is `hydromount bench`'s business."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import PARAMS, VEHICLE_FILE
+
+from hydromount.analysis import compiled as cc
+from hydromount.analysis.hybrid import FREE, LOWER, UPPER, simulate
+from hydromount.analysis.rig import run_rig
+from hydromount.analysis.shooting import CompiledRig
+from hydromount.analysis.transient import HarmonicForce
+from hydromount.analysis.vehicle_time import time_response
+from hydromount.params import load_mount
+from hydromount.studies.nonlinear_mounts import rig_model
+from hydromount.studies.vehicle_spectra import MountVariant, build_vehicle
+
+FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
+APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+FLOW_LAW_FILE = PARAMS / "mount_D_approximate_flow_law.yaml"
+
+
+def _model(mount_file, amplitude_pp_m=2e-3, **update):
+    spec = load_mount(mount_file)
+    if update:
+        spec = spec.model_copy(update=update)
+    return rig_model(spec, amplitude_pp_m)
+
+
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, FLOW_LAW_FILE])
+@pytest.mark.parametrize("mode", [FREE, UPPER, LOWER])
+def test_compiled_equations_are_the_reference_equations(mount_file, mode):
+    """The compiled right-hand side, transmitted force, contact force and impact map equal the
+    Python models' at random states, in every mode (catches a transcription error)."""
+    model = _model(mount_file)
+    kind, p = cc.parameters_of(model)
+    rng = np.random.default_rng(7)
+    scale = model.state_scale(1e-3)
+    for _ in range(20):
+        y = rng.normal(size=7) * scale
+        x, v = rng.normal() * 1e-3, rng.normal() * 0.3
+        expected = model.derivative(0.0, y, mode, x, v)
+        found = np.zeros(7)
+        cc.mount_rhs(kind, p, y, cc.MODE_CODES[mode], x, v, found)
+        assert np.allclose(found, expected, rtol=1e-12, atol=1e-12 * np.abs(expected).max())
+        assert cc.transmitted_force(kind, p, y, x, v) == pytest.approx(model.transmitted_force(0.0, y, x, v), rel=1e-12)
+        if mode != FREE:
+            assert cc.pressing_force(kind, p, y, cc.MODE_CODES[mode]) == pytest.approx(
+                model.pressing_force(0.0, y, mode, x, v), rel=1e-12
+            )
+            after, lost = model.impact(y, mode)
+            hit = y.copy()
+            assert cc.impact(kind, p, hit, cc.MODE_CODES[mode]) == pytest.approx(lost, rel=1e-12)
+            assert np.allclose(hit, after, rtol=1e-12)
+
+
+GRID = [(0.5e-3, 3.0), (0.5e-3, 20.0), (2e-3, 5.0), (2e-3, 15.0), (3e-3, 10.0), (3e-3, 40.0)]
+
+
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+@pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), GRID)
+def test_shooting_gives_the_reference_dynamic_stiffness(mount_file, amplitude_pp_m, freq_hz):
+    """Newton shooting on the compiled integrator vs the reference (Radau, waiting for periodicity),
+    both from rest: |K*| within 0.5 % and the loss angle within 0.5 deg (the issue's accuracy), and
+    far closer in fact; the orbit shooting finds is stable."""
+    model = _model(mount_file, amplitude_pp_m)
+    reference = run_rig(model, freq_hz, amplitude_pp_m).dynamic_stiffness
+    state = CompiledRig(model).steady_state(freq_hz, amplitude_pp_m)
+    k = state.dynamic_stiffness
+    assert abs(abs(k) / abs(reference) - 1) < 5e-3
+    assert abs(np.degrees(np.angle(k / reference))) < 0.5
+    assert abs(abs(k) / abs(reference) - 1) < 1e-3  # what it actually achieves, with margin
+    assert state.stable and state.periodic
+    # energy balance over the steady cycle, at a tolerance tight enough for the quadratures
+    tight = CompiledRig(model, rtol=1e-10).steady_state(freq_hz, amplitude_pp_m)
+    assert abs(tight.energy_balance_error) < 1e-5
+
+
+@pytest.mark.parametrize(
+    ("mount_file", "amplitude", "freq"), [(FLUID_FILE, 1e-3, 31.0), (APPROXIMATE_FILE, 0.5e-3, 15.0)]
+)
+def test_floquet_multipliers_predict_how_a_perturbation_decays(mount_file, amplitude, freq):
+    """The largest non-neutral multiplier mu of a stable orbit: a perturbation of the steady state,
+        integrated by the reference integrator, shrinks per period by about |mu| (within 15 %) relative to
+    the unperturbed orbit integrated alike. The
+        points have |mu| of 0.89 (fluid, the plate free at the period boundary) and 0.41 (approximate,
+        at a stop), so the decay stands well above the integration noise."""
+    model = _model(mount_file, amplitude)
+    state = CompiledRig(model).steady_state(freq, amplitude)
+    assert state.stable
+    omega = 2 * np.pi * freq
+
+    def piston(t):
+        return 0.5 * amplitude * np.sin(omega * t), 0.5 * amplitude * omega * np.cos(omega * t)
+
+    scale = model.state_scale(0.5 * amplitude)
+    y0 = np.array(state.state, dtype=float)
+    index = 2 if mount_file == FLUID_FILE else 1  # the track flow / m_ie's velocity
+    perturbed = y0.copy()
+    perturbed[index] += 1e-2 * scale[index]
+    deviations = []
+    (y, mode), (y_ref, mode_ref) = (perturbed, state.mode), (y0, state.mode)
+    for k in range(12):
+        span = (k / freq, (k + 1) / freq)
+        y, mode, _ = simulate(model, piston, span, y, mode, rtol=1e-11, atol=1e-13 * scale)
+        y_ref, mode_ref, _ = simulate(model, piston, span, y_ref, mode_ref, rtol=1e-11, atol=1e-13 * scale)
+        deviations.append(np.abs((y[:5] - y_ref[:5]) / scale[:5]).max())
+    # late periods: the largest multiplier's direction dominates by then
+    rate = (deviations[11] / deviations[6]) ** (1 / 5)
+    assert rate == pytest.approx(state.largest_multiplier, rel=0.15)
+
+
+def test_an_unstable_orbit_is_not_reported_as_the_steady_state():
+    """At 1 mm, 3 Hz the fluid model's period-1 orbit that Newton converges to is unstable (the
+    reference finds no periodic state there at all); the fast path then integrates to the attractor,
+    as the reference does, and says the point is not periodic."""
+    model = _model(FLUID_FILE, 1e-3)
+    rig = CompiledRig(model)
+    state = rig.steady_state(3.0, 1e-3)
+    reference = run_rig(model, 3.0, 1e-3)
+    assert not reference.periodic and not state.periodic
+    assert abs(abs(state.dynamic_stiffness) / abs(reference.dynamic_stiffness) - 1) < 5e-3
+
+
+@pytest.mark.parametrize(
+    ("mount_file", "variant"),
+    [(FLUID_FILE, MountVariant(decoupler="fixed")), (FLUID_FILE, MountVariant()), (APPROXIMATE_FILE, MountVariant())],
+)
+def test_compiled_vehicle_integrator_gives_the_reference_response(mount_file, variant):
+    force = HarmonicForce("engine", 1000.0, 10.0)
+    network = build_vehicle(VEHICLE_FILE, mount_file, force, variant)
+    t_s = np.arange(600) / 200.0
+    fast = time_response(network, force, t_s, solver="compiled", rtol=1e-9)
+    reference = time_response(network, force, t_s, solver="reference", rtol=1e-9)
+    scale = np.abs(reference.acceleration_m_per_s2).max()
+    assert np.abs(fast.acceleration_m_per_s2 - reference.acceleration_m_per_s2).max() < 1e-5 * scale
+    assert (
+        np.abs(fast.transmitted_force_N - reference.transmitted_force_N).max()
+        < 1e-5 * np.abs(reference.transmitted_force_N).max()
+    )
+    assert fast.switches == reference.switches
+    assert fast.energy_balance_error < 1e-6
+
+
+FIXED_GRID = [(0.5e-3, 15.0), (2e-3, 5.0), (2e-3, 15.0), (3e-3, 15.0), (3e-3, 40.0)]
+
+
+@pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), FIXED_GRID)
+def test_three_methods_agree_on_the_smooth_model(amplitude_pp_m, freq_hz):
+    """The fluid model with a fixed decoupler (vacuum stage and turbulent loss, no clearance): the
+    reference, shooting and harmonic balance (40 harmonics) within 0.5 % in |K*| and 0.5 deg."""
+    from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
+
+    model = _model(FLUID_FILE, amplitude_pp_m, decoupler="fixed")
+    reference = run_rig(model, freq_hz, amplitude_pp_m).dynamic_stiffness
+    shooting = CompiledRig(model).steady_state(freq_hz, amplitude_pp_m).dynamic_stiffness
+    balance = FixedDecouplerBalance(model, 40).solve(freq_hz, amplitude_pp_m).dynamic_stiffness
+    for k in (shooting, balance):
+        assert abs(abs(k) / abs(reference) - 1) < 5e-3
+        assert abs(np.degrees(np.angle(k / reference))) < 0.5
+
+
+def test_harmonic_balance_converges_in_the_number_of_harmonics():
+    """At 3 mm, 15 Hz (the vacuum stage's knee in every cycle) the error against shooting falls
+    steadily as harmonics are added: 10 -> 20 -> 40 -> 80."""
+    from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
+
+    model = _model(FLUID_FILE, 3e-3, decoupler="fixed")
+    exact = CompiledRig(model, rtol=1e-10).steady_state(15.0, 3e-3).dynamic_stiffness
+    errors = [
+        abs(FixedDecouplerBalance(model, h).solve(15.0, 3e-3).dynamic_stiffness / exact - 1) for h in (10, 20, 40, 80)
+    ]
+    assert all(later < earlier for earlier, later in zip(errors, errors[1:], strict=False))
+    assert errors[-1] < 2e-4
+
+
+def test_harmonic_balance_refuses_the_clearance_models():
+    from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
+
+    with pytest.raises(ValueError, match="fixed decoupler"):
+        FixedDecouplerBalance(_model(FLUID_FILE))
