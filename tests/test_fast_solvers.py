@@ -74,6 +74,7 @@ def test_shooting_gives_the_reference_dynamic_stiffness(mount_file, amplitude_pp
     assert abs(abs(k) / abs(reference) - 1) < 5e-3
     assert abs(np.degrees(np.angle(k / reference))) < 0.5
     assert abs(abs(k) / abs(reference) - 1) < 1e-3  # what it actually achieves, with margin
+    assert state.method == "shooting" and state.floquet_multipliers.size > 0  # Newton's orbit, not a fallback
     assert state.stable and state.periodic
     # energy balance over the steady cycle, at a tolerance tight enough for the quadratures
     tight = CompiledRig(model, rtol=1e-10).steady_state(freq_hz, amplitude_pp_m)
@@ -87,7 +88,7 @@ def test_floquet_multipliers_predict_how_a_perturbation_decays(mount_file, ampli
     """The largest non-neutral multiplier mu of a stable orbit: a perturbation of the steady state,
         integrated by the reference integrator, shrinks per period by about |mu| (within 15 %) relative to
     the unperturbed orbit integrated alike. The
-        points have |mu| of 0.89 (fluid, the plate free at the period boundary) and 0.41 (approximate,
+        points have |mu| of 0.89 (fluid, the plate free at the period boundary) and 0.45 (approximate,
         at a stop), so the decay stands well above the integration noise."""
     model = _model(mount_file, amplitude)
     state = CompiledRig(model).steady_state(freq, amplitude)
@@ -123,6 +124,8 @@ def test_an_unstable_orbit_is_not_reported_as_the_steady_state():
     state = rig.steady_state(3.0, 1e-3)
     reference = run_rig(model, 3.0, 1e-3)
     assert not reference.periodic and not state.periodic
+    assert state.method == "waiting" and state.rejected_multiplier > 1.0  # Newton did find it, and it was refused
+    assert state.stable is None and np.isnan(state.largest_multiplier)  # no multipliers for an averaged point
     assert abs(abs(state.dynamic_stiffness) / abs(reference.dynamic_stiffness) - 1) < 5e-3
 
 
@@ -165,8 +168,8 @@ def test_three_methods_agree_on_the_smooth_model(amplitude_pp_m, freq_hz):
 
 
 def test_harmonic_balance_converges_in_the_number_of_harmonics():
-    """At 3 mm, 15 Hz (the vacuum stage's knee in every cycle) the error against shooting falls
-    steadily as harmonics are added: 10 -> 20 -> 40 -> 80."""
+    """At 3 mm, 15 Hz (the vacuum stage's knee in every cycle) the error against shooting (rtol
+    1e-10) falls steadily as harmonics are added: 10 -> 20 -> 40 -> 80."""
     from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
 
     model = _model(FLUID_FILE, 3e-3, decoupler="fixed")
@@ -175,7 +178,8 @@ def test_harmonic_balance_converges_in_the_number_of_harmonics():
         abs(FixedDecouplerBalance(model, h).solve(15.0, 3e-3).dynamic_stiffness / exact - 1) for h in (10, 20, 40, 80)
     ]
     assert all(later < earlier for earlier, later in zip(errors, errors[1:], strict=False))
-    assert errors[-1] < 2e-4
+    # |K*_HB / K* - 1| (magnitude and phase): 0.55 %, 0.15 %, 0.012 % with 20, 40, 80 harmonics
+    assert errors[1] < 1e-2 and errors[2] < 2e-3 and errors[3] < 2e-4
 
 
 def test_harmonic_balance_refuses_the_clearance_models():
@@ -183,3 +187,30 @@ def test_harmonic_balance_refuses_the_clearance_models():
 
     with pytest.raises(ValueError, match="fixed decoupler"):
         FixedDecouplerBalance(_model(FLUID_FILE))
+
+
+def test_a_plate_released_at_a_stop_that_falls_back_is_caught():
+    """Released at the lower stop (contact force just tensile) while the flow pushes it back: it may
+    leave and return within one step. The compiled integrator must see the return, as the reference
+    does, and keep the plate inside its gap (it once ran through the stop)."""
+    model = _model(FLUID_FILE, 2e-3)
+    kind, p = cc.parameters_of(model)
+    freq, amplitude = 15.0, 1e-3
+    omega = 2 * np.pi * freq
+    y = np.zeros(7)
+    y[1] = -1.0  # p1 - p2 = +1 Pa: the plate is pulled off the lower stop, barely
+    rig = CompiledRig(model)
+    period = 1.0 / freq
+    sample_t = period * np.arange(512) / 512
+    z, mode, switches, _, samples, _ = rig.run(np.append(y, [0.0, 0.0]), cc.FREE, freq, amplitude, 1, sample_t=sample_t)
+    gap = samples[:, 4] / model.spec.decoupler_area
+    assert gap.min() >= -1e-9 * model.gap_length and gap.max() <= model.gap_length * (1 + 1e-9)
+
+    def piston(t):
+        return amplitude * np.sin(omega * t), amplitude * omega * np.cos(omega * t)
+
+    scale = model.state_scale(amplitude)
+    y_ref, mode_ref, trajectory = simulate(model, piston, (0.0, period), y, FREE, rtol=1e-10, atol=1e-12 * scale)
+    assert cc.MODE_NAMES[mode] == mode_ref
+    assert switches == len(trajectory.switches)
+    assert np.abs((z[:5] - y_ref[:5]) / scale[:5]).max() < 1e-4

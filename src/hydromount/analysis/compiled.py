@@ -280,7 +280,8 @@ def integrate(
     ``sample_t`` (ascending, inside [t0, t1]) are written into ``samples`` / ``sample_modes`` from
     the step's Hermite interpolant. ``loss_index`` >= 0: a state (with zero rate) that accumulates
     the impact losses, so that the samples carry them. status: 0 ok, 1 too many switches, 2 step
-    size underflow."""
+    size underflow, 3 the plate is outside its gap (a free start beyond a stop, or a release straight
+    into it)."""
     n_z = z0.shape[0]
     z = z0.copy()
     mode = mode0
@@ -296,6 +297,11 @@ def integrate(
     n_samples = sample_t.shape[0]
     offset = _mount_offset(system, idx)
     span = abs(t1 - t0)
+    if mode == FREE:
+        a_start, b_start = _event_value(system, kind, p, idx, z, mode)
+        slack = 1e-9 * gap_length(kind, p)
+        if a_start > slack or b_start < -slack:
+            return z, mode, h, switches, impact_loss, 3
     system_rhs(system, kind, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
     while t < t1:
         if h > t1 - t:
@@ -321,24 +327,39 @@ def integrate(
             scale = atol[i] + rtol * max(abs(z[i]), abs(z_new[i]))
             error += (h * e / scale) ** 2
         error = np.sqrt(error / n_z)
-        if error > 1.0:
+        if not error <= 1.0:  # a NaN estimate is a rejected step too
             h *= max(0.2, 0.9 * error**-0.2)
             continue
         t_new = t + h
-        # Event in this step? (Directional, strict: a plate released at a stop starts exactly on it.)
+        # Event in this step? A plate released at a stop starts exactly on it (a0 or b0 == 0): then it
+        # is an event only if the step ends beyond the stop again, having left it in between.
         a0, b0 = _event_value(system, kind, p, idx, z, mode)
         a1, b1 = _event_value(system, kind, p, idx, z_new, mode)
         hit = -1
         if mode == FREE:
-            if a0 < 0.0 and a1 >= 0.0:
+            if a0 <= 0.0 and a1 >= 0.0 and not (a0 == 0.0 and a1 == 0.0):
                 hit = UPPER
-            elif b0 > 0.0 and b1 <= 0.0:
+            elif b0 >= 0.0 and b1 <= 0.0 and not (b0 == 0.0 and b1 == 0.0):
                 hit = LOWER
         elif a0 > 0.0 and a1 <= 0.0:
             hit = FREE
         t_end = t_new
         if hit >= 0:
             lo, hi = t, t_new
+            if (hit == UPPER and a0 == 0.0) or (hit == LOWER and b0 == 0.0):
+                # Bracket the return: the last time inside the gap before the step's end.
+                for j in range(1, 33):
+                    probe = t + h * j / 32.0
+                    _hermite(t, z, k[0], t_new, z_new, k[6], probe, tmp)
+                    a_m, b_m = _event_value(system, kind, p, idx, tmp, mode)
+                    inside = a_m < 0.0 if hit == UPPER else b_m > 0.0
+                    if inside:
+                        lo = probe
+                    elif lo > t:
+                        hi = probe
+                        break
+                if lo == t:  # never inside: it went straight back into the stop
+                    return z, mode, h, switches, impact_loss, 3
             for _ in range(60):
                 mid = 0.5 * (lo + hi)
                 _hermite(t, z, k[0], t_new, z_new, k[6], mid, tmp)

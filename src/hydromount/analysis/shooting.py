@@ -35,11 +35,11 @@ import numpy as np
 from hydromount.analysis import compiled as cc
 
 NEUTRAL_TOLERANCE = 1e-3
-RECOMPUTE_ABOVE = 0.85
-"""Multipliers from a Jacobian not taken at the orbit (the previous frequency's, updated by Broyden)
-are re-taken by finite differences at the orbit when any non-neutral one exceeds this in modulus, so
-that stability near the unit circle is never decided on an approximate monodromy."""
 """Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
+
+
+class OutOfGapError(RuntimeError):
+    """A state with the plate outside its gap (a Newton trial, or a release straight into a stop)."""
 
 
 @dataclass(frozen=True)
@@ -66,18 +66,25 @@ class SteadyState:
     periods_integrated: int
     """Periods the integrator ran for this point, Newton's and the warm-up's included (the cost)."""
     method: str = "shooting"
+    """"shooting", or "waiting" when Newton failed or found an unstable orbit and the steady state was
+    found as the reference finds it (then there are no multipliers)."""
+    rejected_multiplier: float = float("nan")
+    """The largest multiplier of an unstable orbit Newton converged to and that was rejected."""
 
     @property
     def largest_multiplier(self) -> float:
-        """Largest modulus among the multipliers that are not neutral (0 if none)."""
+        """Largest modulus among the multipliers that are not neutral (0 if all are; NaN if none known)."""
         mu = self.floquet_multipliers
+        if mu.size == 0:
+            return float("nan")
         neutral = np.abs(mu - 1.0) < NEUTRAL_TOLERANCE
         return float(np.abs(mu[~neutral]).max()) if np.any(~neutral) else 0.0
 
     @property
-    def stable(self) -> bool:
-        """All non-neutral Floquet multipliers inside the unit circle."""
-        return self.largest_multiplier < 1.0
+    def stable(self) -> bool | None:
+        """All non-neutral Floquet multipliers inside the unit circle; None when none were computed."""
+        mu = self.largest_multiplier
+        return None if np.isnan(mu) else bool(mu < 1.0)
 
 
 _EMPTY2 = np.zeros((1, 1))
@@ -148,6 +155,8 @@ class CompiledRig:
             )
         if status == 2:
             raise RuntimeError(f"step size underflow at {freq_hz:g} Hz, X = {2e3 * amplitude_m:g} mm p-p")
+        if status == 3:
+            raise OutOfGapError(f"the plate left its gap at {freq_hz:g} Hz, X = {2e3 * amplitude_m:g} mm p-p")
         self._h = h
         self.periods_integrated += int(np.ceil(periods))
         return z, mode, switches, loss, samples, sample_modes
@@ -214,7 +223,12 @@ class CompiledRig:
             start, start_mode = z, mode
             if phase:
                 start, start_mode, *_ = self.run(z, mode, freq_hz, amplitude, phase, done)
-            found = self._newton(start, start_mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase)
+            try:
+                found = self._newton(
+                    start, start_mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase
+                )
+            except OutOfGapError:
+                found = None
             if found is None:
                 continue
             z0, multipliers, iterations, last = found
@@ -225,9 +239,13 @@ class CompiledRig:
             if state.stable:
                 return state
             # An unstable orbit is not what a rig shows: let the integrator find the attractor.
+            rejected = state.largest_multiplier
             break
+        else:
+            rejected = float("nan")
         self._previous_jacobian = None
-        return self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
+        state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
+        return replace(state, method="waiting", rejected_multiplier=rejected)
 
     def _newton(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase=0.0):
         unknowns = self._unknowns(mode)
@@ -235,6 +253,9 @@ class CompiledRig:
         z[5:] = 0.0
         invariant = self.conserved(z)
         sample_t = repeat * np.arange(256 * repeat) / (256 * repeat * freq_hz)
+        # the gap coordinate among the states, and its upper stop in that state's units
+        gap_index = 4 if self.kind == cc.FLUID else 2
+        gap_top = self.p[15] * self.p[14] if self.kind == cc.FLUID else self.p[8]
         last = {}
 
         def residual(state, keep=False):
@@ -249,6 +270,8 @@ class CompiledRig:
             jacobian = np.zeros((unknowns.size, unknowns.size))
             for column, i in enumerate(unknowns):
                 step = 1e-5 * scale[i]  # well above the integration noise (~rtol), below the curvature
+                if i == gap_index and state[i] + step > gap_top:
+                    step = -step  # step into the gap, not out of it
                 perturbed = state.copy()
                 perturbed[i] += step
                 perturbed = self._complete(perturbed, invariant)
@@ -273,14 +296,13 @@ class CompiledRig:
         for iteration in range(1, max_iterations + 1):
             norm = np.abs(r).max()
             if norm < tolerance and end_mode == mode:
-                # The monodromy at the orbit itself if the Jacobian in hand was not taken there and
-                # the orbit may be near the stability limit; otherwise the updated one is close enough.
+                # The monodromy at the orbit itself (finite differences there), unless the exact
+                # Jacobian in hand was taken within 1e-4 of it; the neighbour's or a Broyden-updated one
+                # is good enough to steer Newton but not to decide stability.
                 near_orbit = exact and np.abs((z[unknowns] - jacobian_point[unknowns]) / scale[unknowns]).max() <= 1e-4
-                multipliers = np.linalg.eigvals(jacobian + np.eye(unknowns.size))
-                moduli = np.abs(multipliers[np.abs(multipliers - 1.0) >= NEUTRAL_TOLERANCE])
-                if not near_orbit and (moduli.size == 0 or moduli.max() > RECOMPUTE_ABOVE):
+                if not near_orbit:
                     jacobian = jacobian_at(z, r)
-                    multipliers = np.linalg.eigvals(jacobian + np.eye(unknowns.size))
+                multipliers = np.linalg.eigvals(jacobian + np.eye(unknowns.size))
                 self._previous_jacobian = (mode, repeat, jacobian) if not phase else None
                 return z, multipliers, iteration - 1, last["run"]
             # Least squares with the neutral direction (a singular value ~ 0) cut off.
@@ -289,6 +311,8 @@ class CompiledRig:
             for _ in range(4):
                 trial = self._complete(z, invariant)
                 trial[unknowns] += damping * delta * scale[unknowns]
+                if mode == cc.FREE:  # a trial never puts the plate beyond a stop
+                    trial[gap_index] = min(max(trial[gap_index], 0.0), gap_top)
                 trial = self._complete(trial, invariant)
                 r_trial, trial_mode = residual(trial, keep=True)
                 if np.abs(r_trial).max() < norm:
@@ -299,6 +323,7 @@ class CompiledRig:
             else:
                 step = (trial[unknowns] - z[unknowns]) / scale[unknowns]
                 jacobian = jacobian + np.outer(r_trial - r - jacobian @ step, step) / (step @ step)
+                exact = False  # updated: no longer the finite-difference Jacobian at jacobian_point
             z, r, end_mode = trial, r_trial, trial_mode
         return None
 

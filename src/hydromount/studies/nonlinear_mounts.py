@@ -50,8 +50,9 @@ RIG_SOLVERS = ("shooting", "reference", "harmonic_balance")
 the transient to decay with scipy's Radau (the reference, the oracle of the tests), and harmonic
 balance (smooth models only: the fluid model with a fixed decoupler)."""
 HARMONIC_BALANCE_HARMONICS = 40
-"""Harmonics of the balance in a sweep: within 0.07 % in abs(K*) and 0.1 deg of shooting at 3 mm
-(the vacuum stage's sharp knee needs them; 20 give 0.5 %, tests/test_fast_solvers.py)."""
+"""Harmonics of the balance in a sweep. At 3 mm, 15 Hz, where the vacuum stage's sharp knee is in
+every cycle, K* (magnitude and phase together) is within 0.15 % of shooting with 40, 0.55 % with 20
+and 0.012 % with 80 (tests/test_fast_solvers.py)."""
 
 
 def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "shooting") -> pd.DataFrame:
@@ -110,6 +111,7 @@ def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
                 "decoupler_open_fraction": 0.0,
                 "largest_floquet_multiplier": np.nan,
                 "stable": pd.NA,
+                "steady_state_method": "harmonic_balance",
             }
         )
     return rows
@@ -132,7 +134,8 @@ def _shooting_row(label: str, state) -> dict:
         "energy_balance_error": state.energy_balance_error,
         "decoupler_open_fraction": state.open_fraction,
         "largest_floquet_multiplier": state.largest_multiplier,
-        "stable": state.stable,
+        "stable": pd.NA if state.stable is None else state.stable,
+        "steady_state_method": state.method,
     }
 
 
@@ -154,6 +157,7 @@ def _stiffness_row(label: str, result: RigResult) -> dict:
         "decoupler_open_fraction": float(np.mean(result.modes == FREE)),
         "largest_floquet_multiplier": np.nan,  # the reference does not compute them
         "stable": pd.NA,
+        "steady_state_method": "reference",
     }
 
 
