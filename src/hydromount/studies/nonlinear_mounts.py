@@ -93,72 +93,75 @@ def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
     for freq in freq_hz:
         solution = balance.solve(float(freq), float(amplitude), initial=previous)
         previous = solution.coefficients
-        k = solution.dynamic_stiffness
         rows.append(
-            {
-                "model": label,
-                "amplitude_pp_mm": amplitude * 1e3,
-                "freq_hz": float(freq),
-                "re_N_per_m": k.real,
-                "im_N_per_m": k.imag,
-                "magnitude_N_per_m": abs(k),
-                "loss_angle_deg": float(np.degrees(np.angle(k))),
-                "periods_to_steady_state": 0,
-                "periodic": True,
-                "repeat_periods": 1,
-                "switches_per_period": 0.0,
-                "energy_balance_error": np.nan,
-                "decoupler_open_fraction": 0.0,
-                "largest_floquet_multiplier": np.nan,
-                "stable": pd.NA,
-                "steady_state_method": "harmonic_balance",
-            }
+            _stiffness_columns(
+                label,
+                amplitude,
+                float(freq),
+                solution.dynamic_stiffness,
+                periods_to_steady_state=0,
+                periodic=True,
+                repeat_periods=1,
+                switches_per_period=0.0,
+                energy_balance_error=np.nan,
+                decoupler_open_fraction=0.0,
+                largest_floquet_multiplier=np.nan,
+                stable=pd.NA,
+                steady_state_method="harmonic_balance",
+            )
         )
     return rows
 
 
-def _shooting_row(label: str, state) -> dict:
-    k = state.dynamic_stiffness
+def _stiffness_columns(label: str, amplitude_pp_m: float, freq_hz: float, k: complex, **method) -> dict:
+    """One row of a dynamic-stiffness table: K* and its magnitude and loss angle, then what the
+    solver reports about the steady state (the same columns for every solver)."""
     return {
         "model": label,
-        "amplitude_pp_mm": state.amplitude_pp_m * 1e3,
-        "freq_hz": state.freq_hz,
+        "amplitude_pp_mm": amplitude_pp_m * 1e3,
+        "freq_hz": freq_hz,
         "re_N_per_m": k.real,
         "im_N_per_m": k.imag,
         "magnitude_N_per_m": abs(k),
         "loss_angle_deg": float(np.degrees(np.angle(k))),
-        "periods_to_steady_state": state.periods_integrated,
-        "periodic": state.periodic,
-        "repeat_periods": state.repeat_periods,
-        "switches_per_period": state.switches_per_period,
-        "energy_balance_error": state.energy_balance_error,
-        "decoupler_open_fraction": state.open_fraction,
-        "largest_floquet_multiplier": state.largest_multiplier,
-        "stable": pd.NA if state.stable is None else state.stable,
-        "steady_state_method": state.method,
+        **method,
     }
+
+
+def _shooting_row(label: str, state) -> dict:
+    return _stiffness_columns(
+        label,
+        state.amplitude_pp_m,
+        state.freq_hz,
+        state.dynamic_stiffness,
+        periods_to_steady_state=state.periods_integrated,
+        periodic=state.periodic,
+        repeat_periods=state.repeat_periods,
+        switches_per_period=state.switches_per_period,
+        energy_balance_error=state.energy_balance_error,
+        decoupler_open_fraction=state.open_fraction,
+        largest_floquet_multiplier=state.largest_multiplier,
+        stable=pd.NA if state.stable is None else state.stable,
+        steady_state_method=state.method,
+    )
 
 
 def _stiffness_row(label: str, result: RigResult) -> dict:
-    k = result.dynamic_stiffness
-    return {
-        "model": label,
-        "amplitude_pp_mm": result.amplitude_pp_m * 1e3,
-        "freq_hz": result.freq_hz,
-        "re_N_per_m": k.real,
-        "im_N_per_m": k.imag,
-        "magnitude_N_per_m": abs(k),
-        "loss_angle_deg": float(np.degrees(np.angle(k))),
-        "periods_to_steady_state": result.periods_to_steady_state,
-        "periodic": result.periodic,
-        "repeat_periods": result.repeat_periods,
-        "switches_per_period": result.switches_per_period,
-        "energy_balance_error": result.energy_balance_error,
-        "decoupler_open_fraction": float(np.mean(result.modes == FREE)),
-        "largest_floquet_multiplier": np.nan,  # the reference does not compute them
-        "stable": pd.NA,
-        "steady_state_method": "reference",
-    }
+    return _stiffness_columns(
+        label,
+        result.amplitude_pp_m,
+        result.freq_hz,
+        result.dynamic_stiffness,
+        periods_to_steady_state=result.periods_to_steady_state,
+        periodic=result.periodic,
+        repeat_periods=result.repeat_periods,
+        switches_per_period=result.switches_per_period,
+        energy_balance_error=result.energy_balance_error,
+        decoupler_open_fraction=float(np.mean(result.modes == FREE)),
+        largest_floquet_multiplier=np.nan,  # the reference does not compute them
+        stable=pd.NA,
+        steady_state_method="reference",
+    )
 
 
 def waveform_table(spec, freq_hz: float, amplitude_pp_m: float, label: str, periods: int = 3) -> pd.DataFrame:
