@@ -22,6 +22,8 @@ $(STAMP): requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --no-deps -r requirements.lock
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	# compile the fast solvers' kernels once, into numba's cache beside the source
+	$(BIN)/python -m hydromount.analysis.compiled
 	touch $@
 
 # The fast solvers against the reference on the Fig. 8 grid, and the pipeline both ways (ratios

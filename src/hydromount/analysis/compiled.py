@@ -427,3 +427,26 @@ def sample_rates(system, kind, p, drive, mat_c, mat_k, col_f, col_m, damping, id
             x = states[k, idx[2]] - states[k, idx[1]]
             v = states[k, n + idx[2]] - states[k, n + idx[1]]
         forces[k] = transmitted_force(kind, p, y, x, v)
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's on-disk cache) every kernel the fast paths call, with the argument
+    types they call them with: a few steps of the rig and of a one-mass vehicle, for both mount kinds.
+    `make install` runs it, so that the first pipeline run does not spend its time compiling."""
+    one = np.ones((1, 1))
+    idx = np.array([1, 0, 0, 0], dtype=np.int64)
+    for kind, size in ((FLUID, len(FLUID_LAYOUT)), (APPROXIMATE, len(APPROXIMATE_LAYOUT))):
+        p = np.ones(size)
+        for system, n_z, drive in ((RIG, N_MOUNT + 2, np.array([1e-3, 10.0])), (VEHICLE, N_MOUNT + 5, np.ones(3))):
+            z = np.zeros(n_z)
+            z[2 if kind == APPROXIMATE else 4] = 0.5  # the plate inside its gap
+            sample_t = np.array([0.0, 1e-4])
+            samples, modes = np.zeros((2, n_z)), np.zeros(2, dtype=np.int64)
+            integrate(system, kind, p, drive, one, one, np.ones(1), np.ones(1), one, idx, 0.0, 1e-4, z, FREE, 1e-6,
+                      np.ones(n_z), 0.0, sample_t, samples, modes, 10, -1)  # fmt: skip
+            sample_rates(system, kind, p, drive, one, one, np.ones(1), np.ones(1), one, idx, sample_t, samples, modes,
+                         np.zeros((2, n_z)), np.zeros(2))  # fmt: skip
+
+
+if __name__ == "__main__":
+    warm_up()

@@ -320,7 +320,11 @@ def compiled_time_response(
     samples = np.zeros((t_s.size, z.size))
     sample_modes = np.zeros(t_s.size, dtype=np.int64)
     edges = np.append(np.arange(t_s[0], t_s[-1], chunk_s), t_s[-1])
-    arrays = (system.minv_c, system.minv_k, system.force_column, system.mount_column, network.damping_matrix, idx)
+    # contiguous arrays: the layout the kernels were compiled (and cached by `make install`) for
+    arrays = tuple(
+        np.ascontiguousarray(a)
+        for a in (system.minv_c, system.minv_k, system.force_column, system.mount_column, network.damping_matrix)
+    ) + (idx,)
     for k, (start, end) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
         last = k == len(edges) - 2
         inside = np.flatnonzero((t_s >= start) & ((t_s < end) | last))
