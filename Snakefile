@@ -200,34 +200,36 @@ RIG_MOUNTS = {
 
 
 rule fig8_sweep:
+    # One job per model, all amplitudes: with the fast solver a sweep costs seconds, less than
+    # starting a job per amplitude would.
     input:
         mount=lambda wildcards: RIG_MOUNTS[wildcards.model],
         fluid=config["mounts"]["fluid"],
     output:
-        "results/fig8/{model}_{amplitude}mm.csv",
+        "results/fig8/{model}.csv",
     wildcard_constraints:
         model="fluid|approximate|approximate_flow_law",
-        amplitude=r"[0-9.]+",
     params:
         hydromount=HYDROMOUNT,
         grid=lambda wildcards: "--freq-min-hz {freq_min_hz} --freq-max-hz {freq_max_hz} --freq-step-hz {freq_step_hz}".format(
             **config["fig8"]
         ),
+        amplitudes=" ".join(f"--amplitude-pp-mm {a}" for a in FIG8_AMPLITUDES),
         solver=config["solvers"]["rig"],
     log:
-        "logs/fig8_sweep_{model}_{amplitude}mm.log",
+        "logs/fig8_sweep_{model}.log",
     benchmark:
-        "benchmarks/fig8_sweep_{model}_{amplitude}mm.tsv"
+        "benchmarks/fig8_sweep_{model}.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
         "{params.hydromount} stiffness --mount {input.mount} --label {wildcards.model} --solver {params.solver}"
-        " --amplitude-pp-mm {wildcards.amplitude} {params.grid} --out {output} 2> {log}"
+        " {params.amplitudes} {params.grid} --out {output} 2> {log}"
 
 
 rule fig8_dynamic_stiffness:
     input:
-        expand("results/fig8/{model}_{amplitude}mm.csv", model=list(RIG_MOUNTS), amplitude=FIG8_AMPLITUDES),
+        expand("results/fig8/{model}.csv", model=list(RIG_MOUNTS)),
     output:
         report("results/fig8_dynamic_stiffness.csv", caption="report/fig8_data.rst", category="Tables"),
     params:
@@ -314,16 +316,19 @@ rule fig7_figure:
 
 rule mount_D_dynamic_stiffness:
     input:
-        f"results/fig8/fluid_{DIRECT_INVERSION_AMPLITUDE}mm.csv",
+        "results/fig8/fluid.csv",
     output:
         report("results/mount_D_dynamic_stiffness.csv", caption="report/mount_D_stiffness.rst", category="Tables"),
+    params:
+        hydromount=HYDROMOUNT,
+        amplitude=DIRECT_INVERSION_AMPLITUDE,
     log:
         "logs/mount_D_dynamic_stiffness.log",
     conda:
         "envs/hydromount.yaml"
     shell:
         # The fluid model's virtual measurement is the direct-inversion table of Fig. 4.
-        "cp {input} {output} 2> {log}"
+        "{params.hydromount} concat --where amplitude_pp_mm={params.amplitude} --out {output} {input} 2> {log}"
 
 
 rule fig4_accelerance:
