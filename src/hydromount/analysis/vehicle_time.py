@@ -238,19 +238,7 @@ def nonlinear_time_response(
             for t, y, xc, vc in zip(t_s, mount_states, *compression, strict=True)
         ]
     )
-    return VehicleTimeResponse(
-        t_s,
-        network.dof_names,
-        states[:, :n],
-        states[:, n : 2 * n],
-        derivatives[:, n : 2 * n],
-        f_t,
-        mount_state_names=system.mount.state_names,
-        mount_states=mount_states,
-        modes=modes,
-        switches=switches,
-        energy_balance_error=_energy_balance_error(system, z_start, t_s, states, impacts),
-    )
+    return _sampled_response(system, t_s, states, derivatives, f_t, modes, switches, z_start, impacts)
 
 
 def energy_residuals(system: VehicleWithClearanceMount, z0, t_s, states, impacts) -> tuple[np.ndarray, float]:
@@ -286,9 +274,24 @@ def energy_residuals(system: VehicleWithClearanceMount, z0, t_s, states, impacts
     return residuals, max(work, largest_stored)
 
 
-def _energy_balance_error(system, z0, t_s, states, impacts) -> float:
+def _sampled_response(system, t_s, states, rates, forces, modes, switches, z0, impacts) -> VehicleTimeResponse:
+    """The response of a non-linear vehicle from its sampled states and rates (either integrator);
+    ``impacts`` as for :func:`energy_residuals`."""
+    n = system.n
     residuals, scale = energy_residuals(system, z0, t_s, states, impacts)
-    return float(np.abs(residuals).max() / scale)
+    return VehicleTimeResponse(
+        t_s,
+        system.network.dof_names,
+        states[:, :n],
+        states[:, n : 2 * n],
+        rates[:, n : 2 * n],
+        forces,
+        mount_state_names=system.mount.state_names,
+        mount_states=states[:, system.mount_slice],
+        modes=modes,
+        switches=switches,
+        energy_balance_error=float(np.abs(residuals).max() / scale),
+    )
 
 
 def compiled_time_response(
@@ -346,21 +349,8 @@ def compiled_time_response(
     forces = np.zeros(t_s.size)
     cc.sample_rates(cc.VEHICLE, kind, p, drive, *arrays, t_s, samples, sample_modes, rates, forces)
     states = samples[:, :-1]
-    mount_states = states[:, system.mount_slice]
-    residuals, scale = energy_residuals(system, z0, t_s, states, samples[:, -1].copy())
-    return VehicleTimeResponse(
-        t_s,
-        network.dof_names,
-        states[:, :n],
-        states[:, n : 2 * n],
-        rates[:, n : 2 * n],
-        forces,
-        mount_state_names=system.mount.state_names,
-        mount_states=mount_states,
-        modes=np.array([cc.MODE_NAMES[m] for m in sample_modes]),
-        switches=switches,
-        energy_balance_error=float(np.abs(residuals).max() / scale),
-    )
+    modes = np.array([cc.MODE_NAMES[m] for m in sample_modes])
+    return _sampled_response(system, t_s, states, rates, forces, modes, switches, z0, samples[:, -1].copy())
 
 
 SOLVERS = ("compiled", "reference")
