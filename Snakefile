@@ -27,6 +27,12 @@ QUASI_LINEAR = config["mounts"]["quasi_linear"]
 DIRECT_INVERSION = config["mounts"]["direct_inversion"]
 PAPER = config["paper_results"]
 NOTES = config["replication_notes"]
+# Design sweeps, by the name in each sweep file. Reading a sweep file is cheap (its points are only
+# counted here; rule sweep_plan validates them), and the chunk count fixes the DAG.
+sys.path.insert(0, f"{workflow.basedir}/src")
+from hydromount.sweeps.spec import load_sweep  # noqa: E402
+
+SWEEPS = {sweep.name: sweep for sweep in map(load_sweep, config.get("sweeps", []))}
 
 
 rule all:
@@ -56,6 +62,9 @@ rule all:
         "figures/fig10_other_mounts.png",
         "figures/fig10_transmitted_force.png",
         "results/replication.csv",
+        expand("results/sweeps/{sweep}/table.csv", sweep=SWEEPS),
+        expand("figures/sweeps/{sweep}_stiffness_map.png", sweep=SWEEPS),
+        expand("figures/sweeps/{sweep}_tradeoff.png", sweep=SWEEPS),
 
 
 rule table1_models:
@@ -562,3 +571,113 @@ rule replication:
         " --result quasi_linear_estimates={input.estimates}"
         " --result fig10_acceleration_spectra={input.fig10} --result fig10_harmonics={input.fig10_harmonics}"
         " --notes {input.notes} --out {output} 2> {log}"
+
+
+# ---- design sweeps --------------------------------------------------------------------------------
+
+
+def sweep_inputs(wildcards):
+    """The sweep file and every parameter file its points read (a change to one reruns the sweep)."""
+    from hydromount.params import read_yaml_mapping
+
+    sweep = SWEEPS[wildcards.sweep]
+    files = [str(sweep.path), str(sweep.vehicle_file)]
+    for mount in sweep.spec.mounts:
+        path = sweep.mount_file(mount)
+        files.append(str(path))
+        fluid_model = read_yaml_mapping(path).get("fluid_model")  # an approximate mount's source
+        if isinstance(fluid_model, str):
+            files.append(str((path.parent / fluid_model).resolve()))
+    return files
+
+
+rule sweep_plan:
+    input:
+        sweep_inputs,
+    output:
+        "results/sweeps/{sweep}/points.csv",
+    params:
+        hydromount=HYDROMOUNT,
+        sweep=lambda wildcards: SWEEPS[wildcards.sweep].path,
+    log:
+        "logs/sweeps/{sweep}/plan.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} sweep plan {params.sweep} --out {output} 2> {log}"
+
+
+rule sweep_chunk:
+    input:
+        sweep_inputs,
+        points="results/sweeps/{sweep}/points.csv",
+    output:
+        "results/sweeps/{sweep}/chunks/{chunk}.csv",
+    wildcard_constraints:
+        chunk=r"\d{4}",
+    params:
+        hydromount=HYDROMOUNT,
+        sweep=lambda wildcards: SWEEPS[wildcards.sweep].path,
+        progress="results/sweeps/{sweep}/progress/{chunk}.json",
+    threads: 1
+    resources:
+        # A chunk of the example sweep (10 points) takes 10-16 s and 0.3 GB; profiles/slurm sets
+        # the cluster's runtime and memory from that (README, "Design sweeps").
+        mem_mb=1000,
+        runtime=15,
+    log:
+        "logs/sweeps/{sweep}/chunk_{chunk}.log",
+    benchmark:
+        "benchmarks/sweeps/{sweep}/chunk_{chunk}.tsv"
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} sweep chunk {params.sweep} --chunk {wildcards.chunk} --out {output}"
+        " --progress {params.progress} 2> {log}"
+
+
+rule sweep_gather:
+    input:
+        chunks=lambda wildcards: [
+            f"results/sweeps/{wildcards.sweep}/chunks/{k:04d}.csv" for k in range(SWEEPS[wildcards.sweep].chunk_count)
+        ],
+    output:
+        report("results/sweeps/{sweep}/table.csv", caption="report/sweep_table.rst", category="Design sweeps"),
+    params:
+        hydromount=HYDROMOUNT,
+        sweep=lambda wildcards: SWEEPS[wildcards.sweep].path,
+    log:
+        "logs/sweeps/{sweep}/gather.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} sweep gather {params.sweep} --chunks {input.chunks} --out {output} 2> {log}"
+
+
+rule sweep_figures:
+    input:
+        "results/sweeps/{sweep}/table.csv",
+    output:
+        stiffness_map=report(
+            "figures/sweeps/{sweep}_stiffness_map.png", caption="report/sweep_map.rst", category="Design sweeps"
+        ),
+        tradeoff=report(
+            "figures/sweeps/{sweep}_tradeoff.png", caption="report/sweep_tradeoff.rst", category="Design sweeps"
+        ),
+        tradeoff_table="results/sweeps/{sweep}/tradeoff.csv",
+    params:
+        hydromount=HYDROMOUNT,
+        sweep=lambda wildcards: SWEEPS[wildcards.sweep].path,
+    log:
+        "logs/sweeps/{sweep}/figures.log",
+    conda:
+        "envs/hydromount.yaml"
+    shell:
+        "{params.hydromount} sweep plot {params.sweep} --table {input} --map {output.stiffness_map}"
+        " --tradeoff {output.tradeoff} --tradeoff-table {output.tradeoff_table} 2> {log}"
+
+
+rule sweeps:
+    """Only the design sweeps (the target of the SLURM test and of `hydromount bench --sweep`)."""
+    input:
+        expand("results/sweeps/{sweep}/table.csv", sweep=SWEEPS),

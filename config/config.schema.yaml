@@ -80,5 +80,9 @@ properties:
           additionalProperties: false
     required: [reference, figure_models, other_models, rtol, models]
     additionalProperties: false
+  sweeps:
+    description: design sweep files (sweeps/*.yaml); each is planned, run in chunks and gathered
+    type: array
+    items: {type: string}
 required: [vehicle, mounts, solvers, paper_results, replication_notes, direct_inversion_amplitude_pp_mm, fig4, fig7, fig8, fig9, fig10]
 additionalProperties: false

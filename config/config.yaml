@@ -56,3 +56,8 @@ fig10:
     fluid_fixed_no_vacuum_stage: {mount: fluid, decoupler: fixed, vacuum_stage: false}
     fluid_fixed_laminar_track: {mount: fluid, decoupler: fixed, turbulent_track: false}
     fluid_fixed_linear_laws: {mount: fluid, decoupler: fixed, vacuum_stage: false, turbulent_track: false}
+# Design sweeps (issue 7): each file defines its parameters, points, outputs and chunk size. The
+# points are cut into chunks (one job each, rule sweep_chunk), run locally (profiles/default) or on
+# SLURM (profiles/slurm), and gathered into results/sweeps/<name>/table.csv.
+sweeps:
+  - sweeps/decoupler_design.yaml

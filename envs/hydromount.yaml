@@ -16,3 +16,4 @@ dependencies:
   - pydantic=2.14.4
   - pyyaml=6.0.4
   - snakemake=9.27.1
+  - snakemake-executor-plugin-slurm=2.8.0

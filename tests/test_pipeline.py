@@ -14,6 +14,7 @@ import nbformat
 import pandas as pd
 import pytest
 from conftest import REPO
+from repo_copy import copy_repo, snakemake
 
 pytestmark = pytest.mark.pipeline
 
@@ -43,49 +44,18 @@ EXPECTED_OUTPUTS = [
     "figures/fig10_acceleration_spectra.png",
     "figures/fig10_other_mounts.png",
     "figures/fig10_transmitted_force.png",
+    "results/sweeps/decoupler_design/table.csv",
+    "figures/sweeps/decoupler_design_stiffness_map.png",
+    "figures/sweeps/decoupler_design_tradeoff.png",
 ]
-_IGNORE = shutil.ignore_patterns(
-    ".venv",
-    ".git",
-    ".snakemake",
-    "logs",
-    "benchmarks",
-    "results",
-    "figures",
-    "__pycache__",
-    ".pytest_cache",
-    ".hypothesis",
-    ".ruff_cache",
-    "*.egg-info",
-)
-
-
-def _snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "snakemake",
-            "--directory",
-            str(workdir),
-            "--snakefile",
-            str(workdir / "Snakefile"),
-            *args,
-        ],
-        capture_output=True,
-        text=True,
-        cwd=workdir,
-    )
-
-
 @pytest.fixture(scope="module")
 def built(tmp_path_factory) -> Path:
     workdir = tmp_path_factory.mktemp("pipeline") / "repo"
-    shutil.copytree(REPO, workdir, ignore=_IGNORE)
+    copy_repo(workdir)
     # tests/config_ci.yaml holds CI overrides (none at present: the full pipeline takes about a minute).
-    run = _snakemake(workdir, "--cores", "2", "--configfile", str(workdir / "tests" / "config_ci.yaml"))
+    run = snakemake(workdir, "--cores", "2", "--configfile", str(workdir / "tests" / "config_ci.yaml"))
     assert run.returncode == 0, run.stderr[-4000:]
-    report = _snakemake(
+    report = snakemake(
         workdir,
         "--cores",
         "1",
@@ -144,7 +114,7 @@ def test_fig4_table_is_tidy(built):
 
 
 def test_pipeline_is_up_to_date_after_a_build(built):
-    dry = _snakemake(built, "--cores", "1", "--dry-run", "--configfile", str(built / "tests" / "config_ci.yaml"))
+    dry = snakemake(built, "--cores", "1", "--dry-run", "--configfile", str(built / "tests" / "config_ci.yaml"))
     assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr
 
 

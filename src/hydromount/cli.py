@@ -932,6 +932,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     csv_output(p)
     p.set_defaults(run=cmd_replicate)
+
+    from hydromount.sweeps.cli import add_commands as add_sweep_commands
+
+    add_sweep_commands(sub)
     return parser
 
 

@@ -15,10 +15,12 @@ Two kinds of file exist so far:
 
 from __future__ import annotations
 
+import copy
 import csv
 import difflib
 import math
 import typing
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Literal
@@ -430,18 +432,49 @@ def _check_vehicle_topology(vehicle: VehicleSpec, path: Path) -> None:
         raise ParameterErrors(problems)
 
 
-def load_vehicle(path: Path | str) -> VehicleSpec:
-    """Read a vehicle file (Table 2 layout) and return it validated, in SI."""
+def apply_overrides(data: dict, overrides: Mapping[str, object], path: Path | str) -> dict:
+    """A copy of a parameter file's mapping with values replaced, each named by a dotted key
+    (``decoupler_gap``, ``connections.front_suspension.stiffness``) and written as in the file
+    (``"0.4 mm"``). A key's parent must exist; the value is validated with the rest of the file."""
+    data = copy.deepcopy(data)
+    for dotted, value in overrides.items():
+        parts = dotted.split(".")
+        node = data
+        for depth, part in enumerate(parts[:-1]):
+            child = node.get(part) if isinstance(node, dict) else None
+            if not isinstance(child, dict):
+                where = ".".join(parts[: depth + 1])
+                raise ParameterErrors([ParameterError(path, dotted, f"cannot override: {where!r} is not a mapping")])
+            node = child
+        node[parts[-1]] = value
+    return data
+
+
+def load_vehicle(path: Path | str, overrides: Mapping[str, object] | None = None) -> VehicleSpec:
+    """Read a vehicle file (Table 2 layout) and return it validated, in SI; ``overrides`` replaces
+    values first (:func:`apply_overrides`)."""
     path = Path(path)
-    vehicle = _validate(VehicleSpec, read_yaml_mapping(path), path)
+    data = apply_overrides(read_yaml_mapping(path), overrides or {}, path)
+    vehicle = _validate(VehicleSpec, data, path)
     _check_vehicle_topology(vehicle, path)
     return vehicle
 
 
-def load_mount(path: Path | str) -> MountSpec:
-    """Read a mount file; its ``type`` key selects the sub-system. Returned validated, in SI."""
+def load_mount(path: Path | str, overrides: Mapping[str, object] | None = None) -> MountSpec:
+    """Read a mount file; its ``type`` key selects the sub-system. Returned validated, in SI.
+
+    ``overrides`` replaces values first (:func:`apply_overrides`). For an approximate mount, a key
+    that is not one of its own goes to the fluid model it is computed from, so one sweep parameter
+    (``decoupler_gap``) means the same physical change in both models."""
     path = Path(path)
+    overrides = dict(overrides or {})
     data = read_yaml_mapping(path)
+    fluid_overrides = {}
+    if data.get("type") == "approximate":
+        own = ApproximateMountSpec.model_fields
+        fluid_overrides = {k: v for k, v in overrides.items() if k.split(".")[0] not in own}
+        overrides = {k: v for k, v in overrides.items() if k not in fluid_overrides}
+    data = apply_overrides(data, overrides, path)
     mount_type = data.get("type")
     if mount_type is not None and not isinstance(mount_type, str):
         raise ParameterErrors(
@@ -470,7 +503,7 @@ def load_mount(path: Path | str) -> MountSpec:
         fluid_path = (path.parent / spec.fluid_model).resolve()
         if not fluid_path.is_file():
             raise ParameterErrors([ParameterError(path, "fluid_model", f"no such file: {fluid_path}")])
-        fluid = load_mount(fluid_path)
+        fluid = load_mount(fluid_path, fluid_overrides)
         if not isinstance(fluid, FluidMountSpec):
             raise ParameterErrors(
                 [ParameterError(path, "fluid_model", f"{fluid_path} is a {fluid.type!r} mount, expected 'fluid'")]

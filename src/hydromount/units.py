@@ -94,3 +94,18 @@ def to_si(text: object, dimension: str) -> float:
             f"wrong unit in {text!r}: {match['unit']!r} is not a unit of {dimension} (expected e.g. '{si_unit}')"
         )
     return float(ureg.Quantity(value, unit).to(target).magnitude)
+
+
+def split_quantity(text: str) -> tuple[float, str]:
+    """Split ``"0.4 mm"`` into ``(0.4, "mm")`` without converting (the unit is checked to be one
+    pint reads; its dimension is checked later, where the value is used). A bare number has unit ""."""
+    match = _QUANTITY.match(text) if isinstance(text, str) else None
+    if match is None:
+        raise UnitError(f"cannot read {text!r} as '<number> <unit>'")
+    unit = match["unit"]
+    if unit:
+        try:
+            _registry().Unit(_HYPHEN_PRODUCT.sub("*", unit))
+        except Exception as exc:  # pint raises several types for an unreadable unit
+            raise UnitError(f"unknown unit {unit!r} in {text!r}") from exc
+    return float(match["number"].replace(",", "")), unit

@@ -1,0 +1,177 @@
+"""Run, check and gather the chunks of a sweep.
+
+A chunk's CSV appears only when every one of its points succeeded (it is written to a temporary
+beside the target and renamed), so a killed job leaves no chunk file for the next run to mistake for
+a finished one; :func:`gather` still checks that each chunk holds exactly its own points. A point
+that fails is named in the log with its parameter values and the reason; the chunk goes on with
+the rest (to report every failure at once) and then fails without output.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+import traceback
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import pandas as pd
+
+from hydromount.io import atomic_path, write_csv
+from hydromount.sweeps.evaluate import evaluate_point
+from hydromount.sweeps.spec import Sweep, point_table
+
+POINT_COLUMNS = ("point_id", "mount")
+RESULT_COLUMNS = ("output", "amplitude_pp_mm", "freq_hz", "mode", "quantity", "unit", "value")
+
+
+class ChunkFailed(RuntimeError):
+    """One or more points of a chunk failed; the message names them."""
+
+
+class IncompleteSweep(ValueError):
+    """A chunk file is missing, unreadable or does not hold exactly its own points."""
+
+
+def _write_progress(path: Path | None, done: int, total: int, started: float) -> None:
+    if path is None:
+        return
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps({"done": done, "total": total, "started": started, "updated": time.time()}))
+
+
+def run_chunk(
+    sweep: Sweep,
+    index: int,
+    out: Path | str,
+    log: Callable[[str], None] = print,
+    progress_file: Path | str | None = None,
+) -> pd.DataFrame:
+    """Compute every point of chunk ``index`` and write them to ``out`` (all or nothing).
+
+    ``log`` receives one line per point (done/total, rate, time left) and, for a failed point, its
+    description and the reason. ``progress_file`` (JSON: done, total, started, updated) is rewritten
+    after each point for :func:`sweep_status`."""
+    points = sweep.chunk(index)
+    progress_path = Path(progress_file) if progress_file else None
+    started = time.time()
+    frames, failures = [], []
+    _write_progress(progress_path, 0, len(points), started)
+    where = f" in SLURM job {os.environ['SLURM_JOB_ID']}" if "SLURM_JOB_ID" in os.environ else ""
+    log(f"chunk {index} of {sweep.name}: {len(points)} points ({points[0].point_id}-{points[-1].point_id}){where}")
+    for done, point in enumerate(points, start=1):
+        try:
+            vehicle, spec = sweep.load(point)
+            rows = evaluate_point(vehicle, spec, sweep.spec.outputs, sweep.spec.solver)
+        except Exception as exc:  # every failure is reported with its point, then the chunk fails
+            reason = f"{type(exc).__name__}: {exc}"
+            failures.append(f"{sweep.describe(point)}: {reason}")
+            log(f"FAILED {sweep.describe(point)}: {reason}")
+            log(traceback.format_exc().rstrip())
+        else:
+            frame = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
+            frame.insert(0, "mount", point.mount)
+            frame.insert(0, "point_id", point.point_id)
+            frames.append(frame)
+        elapsed = time.time() - started
+        rate = done / elapsed if elapsed > 0 else float("inf")
+        log(f"  {done}/{len(points)} points, {rate:.3g} points/s, {(len(points) - done) / rate:.0f} s left")
+        _write_progress(progress_path, done, len(points), started)
+    if failures:
+        raise ChunkFailed(f"chunk {index}: {len(failures)} of {len(points)} points failed:\n" + "\n".join(failures))
+    table = pd.concat(frames, ignore_index=True)
+    write_csv(table, out)
+    return table
+
+
+def _expected_ids(sweep: Sweep, index: int) -> list[int]:
+    return [p.point_id for p in sweep.chunk(index)]
+
+
+def read_chunk(sweep: Sweep, index: int, path: Path | str) -> pd.DataFrame:
+    """A chunk file, refused unless it holds exactly the chunk's points."""
+    path = Path(path)
+    if not path.is_file():
+        raise IncompleteSweep(f"{path}: chunk {index} has not been computed")
+    try:
+        table = pd.read_csv(path, keep_default_na=False, na_values=[""])
+    except (pd.errors.EmptyDataError, pd.errors.ParserError) as exc:
+        raise IncompleteSweep(f"{path}: chunk {index} is not a readable table ({exc})") from None
+    missing_columns = [c for c in (*POINT_COLUMNS, *RESULT_COLUMNS) if c not in table.columns]
+    if missing_columns:
+        raise IncompleteSweep(f"{path}: chunk {index}: missing columns {', '.join(missing_columns)}")
+    expected = set(_expected_ids(sweep, index))
+    found = set(table["point_id"].astype(int))
+    if found != expected:
+        lacking = sorted(expected - found)
+        extra = sorted(found - expected)
+        raise IncompleteSweep(f"{path}: chunk {index}: points missing {lacking}, not of this chunk {extra}")
+    return table
+
+
+def gather(sweep: Sweep, chunk_files: Sequence[Path | str]) -> pd.DataFrame:
+    """One tidy table of every point: the point's parameters, then its output rows."""
+    if len(chunk_files) != sweep.chunk_count:
+        raise IncompleteSweep(f"{sweep.path}: {sweep.chunk_count} chunks, got {len(chunk_files)} files")
+    results = pd.concat([read_chunk(sweep, k, f) for k, f in enumerate(chunk_files)], ignore_index=True)
+    points = point_table(sweep).drop(columns=["chunk"])
+    table = points.merge(results.drop(columns=["mount"]), on="point_id", how="right", validate="one_to_many")
+    return table.sort_values("point_id", kind="stable").reset_index(drop=True)
+
+
+def run_all(sweep: Sweep, log: Callable[[str], None] = print) -> pd.DataFrame:
+    """Every chunk in this process, gathered (the sweep without Snakemake, and the local reference of
+    the SLURM test)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        files = [Path(tmp) / f"{k:04d}.csv" for k in range(sweep.chunk_count)]
+        for k, f in enumerate(files):
+            run_chunk(sweep, k, f, log)
+        return gather(sweep, files)
+
+
+def sweep_status(sweep: Sweep, chunk_dir: Path | str, progress_dir: Path | str) -> dict:
+    """Points done (finished chunks, plus the running chunks' progress files), the rate since the
+    first chunk started, and the time left at that rate."""
+    chunk_dir, progress_dir = Path(chunk_dir), Path(progress_dir)
+    total = len(sweep.points)
+    done, starts, chunks_done = 0, [], 0
+    for k in range(sweep.chunk_count):
+        size = len(sweep.chunk(k))
+        progress = progress_dir / f"{k:04d}.json"
+        record = None
+        if progress.is_file():
+            try:
+                record = json.loads(progress.read_text())
+            except (OSError, ValueError):
+                record = None
+        if record:
+            starts.append(float(record["started"]))
+        if (chunk_dir / f"{k:04d}.csv").is_file():
+            done += size
+            chunks_done += 1
+        elif record:
+            done += min(int(record["done"]), size)
+    elapsed = time.time() - min(starts) if starts else 0.0
+    rate = done / elapsed if elapsed > 0 else 0.0
+    left = (total - done) / rate if rate > 0 else float("inf")
+    return {
+        "points_done": done,
+        "points_total": total,
+        "chunks_done": chunks_done,
+        "chunks_total": sweep.chunk_count,
+        "rate_points_per_s": rate,
+        "time_left_s": left,
+    }
+
+
+def format_status(status: dict) -> str:
+    left = status["time_left_s"]
+    left_text = "unknown" if left == float("inf") else f"{left:.0f} s"
+    return (
+        f"{status['points_done']}/{status['points_total']} points "
+        f"({status['chunks_done']}/{status['chunks_total']} chunks), "
+        f"{status['rate_points_per_s']:.3g} points/s, {left_text} left"
+    )

@@ -1,0 +1,136 @@
+"""``hydromount sweep ...``: plan, run one chunk, gather, run all, report progress, draw figures.
+
+A failed point makes ``sweep chunk`` exit with status 1 (the computation failed) after naming every
+failed point on stderr; a bad sweep file exits with 2, as every bad input does.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+EXIT_FAILED = 1
+
+
+def _log(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
+
+
+def _sweep(args):
+    from hydromount.sweeps.spec import load_sweep
+
+    return load_sweep(args.sweep)
+
+
+def cmd_plan(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.sweeps.spec import point_table, validate_points
+
+    sweep = _sweep(args)
+    validate_points(sweep)
+    write_csv(point_table(sweep), args.out)
+    _log(f"{sweep.name}: {len(sweep.points)} points in {sweep.chunk_count} chunks of up to {sweep.spec.chunk_size}")
+
+
+def cmd_chunk(args) -> None:
+    from hydromount.sweeps.chunks import ChunkFailed, run_chunk
+
+    sweep = _sweep(args)
+    try:
+        run_chunk(sweep, args.chunk, args.out, _log, args.progress)
+    except ChunkFailed as exc:
+        _log(f"error: {exc}")
+        raise SystemExit(EXIT_FAILED) from None
+
+
+def cmd_gather(args) -> None:
+    from hydromount.cli import UsageError
+    from hydromount.io import write_csv
+    from hydromount.sweeps.chunks import IncompleteSweep, gather
+
+    sweep = _sweep(args)
+    try:
+        table = gather(sweep, args.chunks)
+    except IncompleteSweep as exc:
+        raise UsageError(str(exc)) from None
+    write_csv(table, args.out)
+
+
+def cmd_run(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.sweeps.chunks import ChunkFailed, run_all
+    from hydromount.sweeps.spec import validate_points
+
+    sweep = _sweep(args)
+    validate_points(sweep)
+    try:
+        table = run_all(sweep, _log)
+    except ChunkFailed as exc:
+        _log(f"error: {exc}")
+        raise SystemExit(EXIT_FAILED) from None
+    write_csv(table, args.out)
+
+
+def cmd_status(args) -> None:
+    from hydromount.sweeps.chunks import format_status, sweep_status
+
+    sweep = _sweep(args)
+    root = Path(args.dir)
+    print(f"{sweep.name}: " + format_status(sweep_status(sweep, root / "chunks", root / "progress")))
+
+
+def cmd_plot(args) -> None:
+    from hydromount.cli import _read_csv, _save
+    from hydromount.io import write_csv
+    from hydromount.sweeps.figures import stiffness_map_figure, tradeoff_figure, tradeoff_table
+
+    sweep = _sweep(args)
+    table = _read_csv(args.table, ("point_id", "mount", "output", "quantity", "value"), "a gathered sweep table")
+    if args.map:
+        _save(stiffness_map_figure(table, sweep, args.mount), args.map)
+    if args.tradeoff:
+        _save(tradeoff_figure(table, sweep), args.tradeoff)
+    if args.tradeoff_table:
+        write_csv(tradeoff_table(table, sweep), args.tradeoff_table)
+
+
+def add_commands(sub) -> None:
+    """Add ``sweep`` and its subcommands to the ``hydromount`` parser."""
+    sweep = sub.add_parser(
+        "sweep",
+        help="design sweeps over mount and vehicle parameters (plan, chunk, gather, run, status, plot)",
+        description="A design sweep defined by a sweep file (see sweeps/decoupler_design.yaml): its points "
+        "are cut into chunks that Snakemake runs as jobs, locally or on SLURM, and gathers into one table.",
+    )
+    commands = sweep.add_subparsers(dest="sweep_command", required=True, metavar="SUBCOMMAND")
+
+    def command(name, help_text, run):
+        p = commands.add_parser(name, help=help_text, description=help_text)
+        p.add_argument("sweep", help="sweep file (YAML)")
+        p.set_defaults(run=run)
+        return p
+
+    p = command("plan", "validate every point and write the point table (point_id, chunk, mount, parameters)", cmd_plan)
+    p.add_argument("--out", required=True, help="point table (CSV)")
+
+    p = command("chunk", "compute one chunk of points (all or nothing)", cmd_chunk)
+    p.add_argument("--chunk", type=int, required=True, help="chunk index, from 0")
+    p.add_argument("--out", required=True, help="the chunk's rows (CSV)")
+    p.add_argument("--progress", help="progress file (JSON) rewritten after each point, for 'sweep status'")
+
+    p = command("gather", "check every chunk and gather them into one tidy table", cmd_gather)
+    p.add_argument("--chunks", nargs="+", required=True, help="the chunk files, in chunk order")
+    p.add_argument("--out", required=True, help="gathered table (CSV)")
+
+    p = command("run", "compute the whole sweep in this process (no Snakemake) and write the table", cmd_run)
+    p.add_argument("--out", required=True, help="gathered table (CSV)")
+
+    p = command("status", "progress of a running sweep: points done, rate, time left", cmd_status)
+    p.add_argument("--dir", required=True, help="the sweep's result folder (results/sweeps/NAME)")
+
+    p = command("plot", "maps of |K*| and loss angle, and the damping/stiffness trade-off", cmd_plot)
+    p.add_argument("--table", required=True, help="gathered table (CSV)")
+    p.add_argument("--map", help="stiffness map figure (PNG, PDF or SVG)")
+    p.add_argument("--mount", help="the mount label the map shows (default: the sweep file's first)")
+    p.add_argument("--tradeoff", help="trade-off figure (PNG, PDF or SVG)")
+    p.add_argument("--tradeoff-table", help="the trade-off's numbers (CSV)")

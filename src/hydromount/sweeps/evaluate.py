@@ -1,0 +1,131 @@
+"""The outputs of one sweep point, as tidy rows: ``output, quantity, unit, value`` plus the condition
+columns ``amplitude_pp_mm, freq_hz, mode`` (empty where they do not apply).
+
+- ``dynamic_stiffness``: |K*| [N/m] and loss angle [deg] on the rig at each amplitude and frequency
+  (the steady-state solver of the sweep file for a non-linear mount, Eq. 6's F_T over the imposed
+  displacement; the exact blocked stiffness for a linear one).
+- ``modes``: natural frequency [Hz] and damping ratio [%] of each underdamped mode of the vehicle with
+  the mount's linear network, labelled as in Tables 3-4, and the engine's share of its kinetic
+  energy (which mode is the engine bounce, :func:`engine_bounce`).
+- ``transmitted_force``: the peak |F_T| [N] and the amplitude of its fundamental over the last whole
+  periods of a record from rest under the harmonic engine force.
+
+Every point is computed on its own (no continuation across points), so a chunk's rows do not depend
+on which other points share the chunk: the gathered table is the same for any chunk size.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hydromount.analysis.modal import kinetic_energy_fractions
+from hydromount.analysis.stiffness import blocked_dynamic_stiffness
+from hydromount.analysis.transient import HarmonicForce
+from hydromount.mounts import mount_from_spec
+from hydromount.mounts.nonlinear import LinearisedMount
+from hydromount.network import assemble
+from hydromount.params import ApproximateMountSpec, FluidMountSpec
+from hydromount.studies.modal_tables import labelled_modes
+from hydromount.studies.responses import SpectrumSettings
+from hydromount.sweeps.spec import ModesOutput, Outputs, TransmittedForceOutput
+
+
+def _row(output: str, quantity: str, unit: str, value: float, amplitude_pp_mm=np.nan, freq_hz=np.nan, mode=""):
+    return {
+        "output": output,
+        "amplitude_pp_mm": amplitude_pp_mm,
+        "freq_hz": freq_hz,
+        "mode": mode,
+        "quantity": quantity,
+        "unit": unit,
+        "value": float(value),
+    }
+
+
+def _nonlinear(spec) -> bool:
+    return isinstance(spec, (FluidMountSpec, ApproximateMountSpec))
+
+
+def dynamic_stiffness_rows(spec, amplitudes_pp_mm, freqs_hz, solver: str) -> list[dict]:
+    """|K*| and loss angle at every (amplitude, frequency)."""
+    freqs = np.asarray(freqs_hz, dtype=float)
+    rows = []
+    if _nonlinear(spec):
+        from hydromount.studies.nonlinear_mounts import stiffness_sweep
+
+        table = stiffness_sweep(spec, freqs, [a * 1e-3 for a in amplitudes_pp_mm], spec.name, solver)
+        for r in table.itertuples():
+            at = {"amplitude_pp_mm": r.amplitude_pp_mm, "freq_hz": r.freq_hz}
+            rows.append(_row("dynamic_stiffness", "magnitude", "N/m", r.magnitude_N_per_m, **at))
+            rows.append(_row("dynamic_stiffness", "loss_angle", "deg", r.loss_angle_deg, **at))
+        return rows
+    k = blocked_dynamic_stiffness(mount_from_spec(spec), freqs).transmitted
+    for amplitude in amplitudes_pp_mm:  # a linear mount's K* does not depend on the amplitude
+        for f, value in zip(freqs, k, strict=True):
+            rows.append(_row("dynamic_stiffness", "magnitude", "N/m", abs(value), amplitude, f))
+            rows.append(_row("dynamic_stiffness", "loss_angle", "deg", np.degrees(np.angle(value)), amplitude, f))
+    return rows
+
+
+def modes_rows(vehicle, spec, output: ModesOutput) -> list[dict]:
+    """Frequencies and damping of the underdamped modes, by label."""
+    mount = mount_from_spec(spec)
+    if _nonlinear(spec):
+        options = {}
+        if output.amplitude_pp_mm is not None:
+            options = {"coupled": True, "amplitude_pp_m": output.amplitude_pp_mm * 1e-3}
+        mount = LinearisedMount(mount, **options)
+    network = assemble(vehicle, mount)
+    modal, labels = labelled_modes(network)
+    engine = network.index(vehicle.mount_slot.engine)
+    rows = []
+    for mode, label in zip(modal.modes, labels, strict=True):
+        rows.append(_row("modes", "natural_frequency", "Hz", mode.freq_hz, mode=label))
+        rows.append(_row("modes", "damping_ratio", "%", mode.zeta_pct, mode=label))
+        share = kinetic_energy_fractions(network, mode)[engine]
+        rows.append(_row("modes", "engine_energy_share", "1", share, mode=label))
+    return rows
+
+
+def engine_bounce(table):
+    """Per point, the mode in which the engine carries the largest share of the kinetic energy (the
+    engine bounce, named "Coupled mode I" when the plate is held at a stop, Table 4): columns
+    point_id, mode, natural_frequency_hz, damping_ratio_pct."""
+    modes = table[table["output"] == "modes"].pivot_table(
+        index=["point_id", "mode"], columns="quantity", values="value", aggfunc="first"
+    )
+    best = modes.loc[modes.groupby(level="point_id")["engine_energy_share"].idxmax()].reset_index()
+    return best.rename(columns={"natural_frequency": "natural_frequency_hz", "damping_ratio": "damping_ratio_pct"})[
+        ["point_id", "mode", "natural_frequency_hz", "damping_ratio_pct"]
+    ]
+
+
+def transmitted_force_rows(vehicle, spec, output: TransmittedForceOutput) -> list[dict]:
+    """Peak |F_T| and its fundamental's amplitude over the record's last ``periods`` periods."""
+    from hydromount.studies.vehicle_spectra import nominal_mount_amplitude_pp_m, run_vehicle
+
+    force = HarmonicForce(vehicle.mount_slot.engine, output.force_amplitude_n, output.freq_hz)
+    nominal = nominal_mount_amplitude_pp_m(vehicle, spec, force)
+    network = assemble(vehicle, mount_from_spec(spec, nominal))
+    settings = SpectrumSettings(output.duration_s, output.sample_rate_hz)
+    response = run_vehicle(network, force, settings)
+    count = int(round(output.sample_rate_hz / output.freq_hz)) * output.periods
+    tail = response.transmitted_force_N[-count:]
+    fundamental = abs(np.fft.rfft(tail)[output.periods]) * 2 / count
+    return [
+        _row("transmitted_force", "peak", "N", np.max(np.abs(tail)), freq_hz=output.freq_hz),
+        _row("transmitted_force", "fundamental", "N", fundamental, freq_hz=output.freq_hz),
+    ]
+
+
+def evaluate_point(vehicle, spec, outputs: Outputs, solver: str) -> list[dict]:
+    """Every output the sweep file asks for, at one point (validated vehicle and mount specs)."""
+    rows = []
+    if outputs.dynamic_stiffness is not None:
+        o = outputs.dynamic_stiffness
+        rows += dynamic_stiffness_rows(spec, o.amplitudes_pp_mm, o.freqs_hz, solver)
+    if outputs.modes is not None:
+        rows += modes_rows(vehicle, spec, outputs.modes)
+    if outputs.transmitted_force is not None:
+        rows += transmitted_force_rows(vehicle, spec, outputs.transmitted_force)
+    return rows

@@ -1,0 +1,124 @@
+"""Sweep figures: maps of |K*| and loss angle over the swept parameters, and the design trade-off
+between engine-bounce damping and high-frequency stiffness. Gathered table in, figure out."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hydromount.plots import apply_style, plt
+from hydromount.sweeps.evaluate import engine_bounce
+from hydromount.sweeps.spec import Sweep
+
+
+def _stiffness(table: pd.DataFrame, quantity: str) -> pd.DataFrame:
+    rows = table[(table["output"] == "dynamic_stiffness") & (table["quantity"] == quantity)]
+    if rows.empty:
+        raise ValueError("the sweep table has no dynamic_stiffness rows (the sweep file asks for none)")
+    return rows
+
+
+def _map_panel(ax, fig, points: pd.DataFrame, x: str, y: str | None, value: str, label: str, cmap: str):
+    """A map of ``value`` over one or two parameters: a mesh for a full grid, else coloured dots."""
+    if y is None:
+        ordered = points.sort_values(x)
+        ax.plot(ordered[x], ordered[value], "o-", color="#1f5fa8", ms=3)
+        ax.set_ylabel(label)
+        return
+    grid = points.pivot_table(index=y, columns=x, values=value, aggfunc="first")
+    if grid.notna().all().all() and grid.size == len(points):
+        mesh = ax.pcolormesh(grid.columns, grid.index, grid.to_numpy(), shading="nearest", cmap=cmap)
+        if np.all(np.diff(grid.index) > 0) and grid.index.min() > 0 and grid.index.max() / grid.index.min() > 20:
+            ax.set_yscale("log")
+    else:
+        mesh = ax.scatter(points[x], points[y], c=points[value], cmap=cmap, s=18)
+    fig.colorbar(mesh, ax=ax, label=label)
+    ax.set_ylabel(y)
+
+
+def stiffness_map_figure(table: pd.DataFrame, sweep: Sweep, mount: str | None = None) -> plt.Figure:
+    """For each amplitude (rows): |K*| at the highest frequency (the isolation range) and the
+    largest loss angle over frequency (the damping the mount offers), over the first two swept
+    parameters of one mount (the first by default)."""
+    apply_style()
+    mount = mount or next(iter(sweep.spec.mounts))
+    table = table[table["mount"] == mount]
+    x = sweep.axes[0].column
+    y = sweep.axes[1].column if len(sweep.axes) > 1 else None
+    magnitude = _stiffness(table, "magnitude")
+    loss = _stiffness(table, "loss_angle")
+    amplitudes = sorted(magnitude["amplitude_pp_mm"].unique())
+    f_high = magnitude["freq_hz"].max()
+    fig, axes = plt.subplots(len(amplitudes), 2, figsize=(8.0, 2.8 * len(amplitudes)), squeeze=False)
+    keys = ["point_id", x] + ([y] if y else [])
+    for row, amplitude in enumerate(amplitudes):
+        at = magnitude[(magnitude["amplitude_pp_mm"] == amplitude) & (magnitude["freq_hz"] == f_high)]
+        high = at[keys].assign(k_n_per_mm=at["value"].to_numpy() / 1e3)
+        peak = loss[loss["amplitude_pp_mm"] == amplitude].groupby(keys, as_index=False)["value"].max()
+        _map_panel(axes[row, 0], fig, high, x, y, "k_n_per_mm", f"|K*| at {f_high:g} Hz [N/mm]", "viridis")
+        _map_panel(axes[row, 1], fig, peak, x, y, "value", "largest loss angle [deg]", "magma")
+        for ax in axes[row]:
+            ax.set_title(f"{amplitude:g} mm p-p", fontsize=9)
+            ax.set_xlabel(x)
+    fig.suptitle(f"{sweep.name}: dynamic stiffness of mount '{mount}' over the swept parameters")
+    fig.tight_layout()
+    return fig
+
+
+def tradeoff_table(table: pd.DataFrame, sweep: Sweep) -> pd.DataFrame:
+    """Per point: engine-bounce damping ratio [%] and |K*| [N/m] at the smallest amplitude and the
+    highest frequency of the sweep, with the point's parameters, and whether no other point of the
+    same mount has both more damping and less stiffness (``pareto``)."""
+    magnitude = _stiffness(table, "magnitude")
+    a_min, f_high = magnitude["amplitude_pp_mm"].min(), magnitude["freq_hz"].max()
+    stiff = magnitude[(magnitude["amplitude_pp_mm"] == a_min) & (magnitude["freq_hz"] == f_high)]
+    stiff = stiff[["point_id", "value"]].rename(columns={"value": "high_freq_stiffness_N_per_m"})
+    bounce = engine_bounce(table)
+    params = table.drop_duplicates("point_id")[["point_id", "mount", *[a.column for a in sweep.axes]]]
+    out = params.merge(bounce, on="point_id").merge(stiff, on="point_id")
+    out["stiffness_amplitude_pp_mm"], out["stiffness_freq_hz"] = a_min, f_high
+    pareto = []
+    for row in out.itertuples():
+        same = out[out["mount"] == row.mount]
+        dominated = (
+            (same["damping_ratio_pct"] >= row.damping_ratio_pct)
+            & (same["high_freq_stiffness_N_per_m"] <= row.high_freq_stiffness_N_per_m)
+            & (
+                (same["damping_ratio_pct"] > row.damping_ratio_pct)
+                | (same["high_freq_stiffness_N_per_m"] < row.high_freq_stiffness_N_per_m)
+            )
+        ).any()
+        pareto.append(not dominated)
+    out["pareto"] = pareto
+    return out
+
+
+def tradeoff_figure(table: pd.DataFrame, sweep: Sweep) -> plt.Figure:
+    """Engine-bounce damping against high-frequency stiffness, one dot per point, coloured by the
+    first swept parameter; the Pareto front (more damping for no more stiffness) joined."""
+    apply_style()
+    data = tradeoff_table(table, sweep)
+    colour = sweep.axes[0].column
+    fig, ax = plt.subplots(figsize=(6.0, 4.2))
+    markers = ["o", "s", "^", "D", "v"]
+    for k, (mount, rows) in enumerate(data.groupby("mount", sort=False)):
+        dots = ax.scatter(
+            rows["damping_ratio_pct"],
+            rows["high_freq_stiffness_N_per_m"] / 1e3,
+            c=rows[colour],
+            cmap="viridis",
+            marker=markers[k % len(markers)],
+            s=28,
+            label=mount,
+        )
+        front = rows[rows["pareto"]].sort_values("damping_ratio_pct")
+        ax.plot(front["damping_ratio_pct"], front["high_freq_stiffness_N_per_m"] / 1e3, "-", color="0.4", lw=0.8)
+    fig.colorbar(dots, ax=ax, label=colour)
+    a, f = data["stiffness_amplitude_pp_mm"].iloc[0], data["stiffness_freq_hz"].iloc[0]
+    ax.set_xlabel("engine-bounce damping ratio [%]")
+    ax.set_ylabel(f"|K*| at {f:g} Hz, {a:g} mm p-p [N/mm]")
+    ax.set_title(f"{sweep.name}: damping vs high-frequency stiffness (line: Pareto front)")
+    if data["mount"].nunique() > 1:
+        ax.legend(title="mount")
+    fig.tight_layout()
+    return fig

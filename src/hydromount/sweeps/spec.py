@@ -1,0 +1,357 @@
+"""A design sweep, defined entirely by one parameter file: which parameters vary (a grid, or random
+samples with a seed), over which mount and vehicle files, what is computed at each point, and how
+many points make one chunk (one job).
+
+A parameter is named by a dotted key into the file it changes, prefixed ``mount.`` or
+``vehicle.`` (``mount.decoupler_gap``, ``vehicle.connections.front_suspension.stiffness``), and its
+values are written as in that file, with their unit (``0.4 mm``). For an approximate mount a key it
+does not have goes to its fluid model (:func:`hydromount.params.load_mount`). Paths in the sweep
+file are relative to the file itself.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import AfterValidator, Field, model_validator
+
+from hydromount.params import (
+    ParameterError,
+    ParameterErrors,
+    _Frozen,
+    _validate,
+    load_mount,
+    load_vehicle,
+    read_yaml_mapping,
+)
+from hydromount.units import UnitError, split_quantity
+
+TARGETS = ("mount", "vehicle")
+
+
+def _parameter_name(name: str) -> str:
+    target = name.split(".")[0]
+    if target not in TARGETS or len(name.split(".")) < 2 or "" in name.split("."):
+        raise ValueError(f"parameter {name!r} must be 'mount.<key>' or 'vehicle.<key>[.<key>...]'")
+    return name
+
+
+def _positive_int(value: int) -> int:
+    if value < 1:
+        raise ValueError(f"must be at least 1, got {value}")
+    return value
+
+
+def _finite_positive_list(values: list[float]) -> list[float]:
+    if not values:
+        raise ValueError("must list at least one value")
+    for v in values:
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"every value must be finite and positive, got {v!r}")
+    return values
+
+
+class GridAxis(_Frozen):
+    """Grid values of one parameter: listed, or ``num`` from ``start`` to ``stop`` (linear or log)."""
+
+    values: list[str | float] | None = None
+    start: str | float | None = None
+    stop: str | float | None = None
+    num: Annotated[int, AfterValidator(_positive_int)] | None = None
+    spacing: Literal["linear", "log"] = "linear"
+
+    @model_validator(mode="after")
+    def _one_form(self):
+        ranged = (self.start, self.stop, self.num)
+        if self.values is not None and any(v is not None for v in ranged):
+            raise ValueError("give either 'values' or 'start', 'stop' and 'num', not both")
+        if self.values is None and any(v is None for v in ranged):
+            raise ValueError("give 'values', or all of 'start', 'stop' and 'num'")
+        if self.values is not None and not self.values:
+            raise ValueError("'values' must list at least one value")
+        return self
+
+
+class RandomAxis(_Frozen):
+    """A random parameter: uniform (or log-uniform) between ``low`` and ``high``."""
+
+    low: str | float
+    high: str | float
+    distribution: Literal["uniform", "log_uniform"] = "uniform"
+
+
+class RandomSampling(_Frozen):
+    samples: Annotated[int, AfterValidator(_positive_int)]
+    seed: int
+
+
+class DynamicStiffnessOutput(_Frozen):
+    """|K*| and loss angle on the rig at every (amplitude, frequency)."""
+
+    amplitudes_pp_mm: Annotated[list[float], AfterValidator(_finite_positive_list)]
+    freqs_hz: Annotated[list[float], AfterValidator(_finite_positive_list)]
+
+
+class ModesOutput(_Frozen):
+    """Modal frequencies and damping of the vehicle with the mount's linear network: the
+    small-amplitude one, or (``amplitude_pp_mm``) the plate held at a stop with the track loss at
+    its describing-function value for that mount amplitude (paper_notes.md, A21)."""
+
+    amplitude_pp_mm: float | None = Field(default=None, gt=0)
+
+
+class TransmittedForceOutput(_Frozen):
+    """Peak and fundamental of F_T (Eq. 15) under a harmonic engine force, over the last
+    ``periods`` whole periods of a record from rest."""
+
+    force_amplitude_n: float = Field(default=1000.0, gt=0)
+    freq_hz: float = Field(default=10.0, gt=0)
+    duration_s: float = Field(default=4.0, gt=0)
+    periods: Annotated[int, AfterValidator(_positive_int)] = 10
+    # 100 samples a period of 10 Hz: the peak read off the samples is within 0.05 % of the one at
+    # twice the rate, and the fundamental within 0.03 % (measured at the example sweep's first point).
+    sample_rate_hz: float = Field(default=1000.0, gt=0)
+
+    @model_validator(mode="after")
+    def _fits(self):
+        per_period = self.sample_rate_hz / self.freq_hz
+        if abs(per_period - round(per_period)) > 1e-9:
+            raise ValueError("sample_rate_hz must hold a whole number of samples per period of freq_hz")
+        if self.periods / self.freq_hz > self.duration_s:
+            raise ValueError(f"duration_s must hold {self.periods} periods of {self.freq_hz:g} Hz")
+        return self
+
+
+class Outputs(_Frozen):
+    dynamic_stiffness: DynamicStiffnessOutput | None = None
+    modes: ModesOutput | None = None
+    transmitted_force: TransmittedForceOutput | None = None
+
+    @model_validator(mode="after")
+    def _something(self):
+        if self.dynamic_stiffness is None and self.modes is None and self.transmitted_force is None:
+            raise ValueError("ask for at least one of: dynamic_stiffness, modes, transmitted_force")
+        return self
+
+
+class SweepFile(_Frozen):
+    name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_-]+$")]
+    description: str = ""
+    vehicle: str
+    mounts: dict[Annotated[str, Field(pattern=r"^[A-Za-z0-9_-]+$")], str] = Field(min_length=1)
+    sampling: Literal["grid"] | RandomSampling = "grid"
+    parameters: dict[Annotated[str, AfterValidator(_parameter_name)], GridAxis | RandomAxis] = Field(min_length=1)
+    chunk_size: Annotated[int, AfterValidator(_positive_int)]
+    solver: Literal["shooting", "reference"] = "shooting"
+    outputs: Outputs
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One swept parameter: its dotted key, the unit its values are written in, and the values."""
+
+    name: str
+    unit: str
+    values: tuple[float, ...] | None  # grid values; None for a random axis
+    low: float = math.nan
+    high: float = math.nan
+    distribution: str = "uniform"
+
+    @property
+    def column(self) -> str:
+        """The point table's column: the key and its unit (``mount.decoupler_gap_mm``)."""
+        return f"{self.name}_{unit_slug(self.unit)}" if self.unit else self.name
+
+    def text(self, value: float) -> str | float:
+        """The value as the parameter file would hold it."""
+        return f"{value!r} {self.unit}" if self.unit else value
+
+
+def unit_slug(unit: str) -> str:
+    """A unit as a name part: ``N/mm`` -> ``N_per_mm``, ``Pa*s/m^3`` -> ``Pa_s_per_m3``."""
+    slug = unit.replace("**", "").replace("^", "").replace("/", "_per_").replace("*", "_").replace("-", "_")
+    return re.sub(r"[^A-Za-z0-9_]", "", slug.replace(" ", "_"))
+
+
+@dataclass(frozen=True)
+class SweepPoint:
+    """One point: its id, the mount it runs on, and each swept parameter's value (in its unit)."""
+
+    point_id: int
+    mount: str
+    values: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A validated sweep: its file, axes, points in order, and chunks of ``chunk_size`` points."""
+
+    path: Path
+    spec: SweepFile
+    axes: tuple[Axis, ...]
+    points: tuple[SweepPoint, ...]
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    @property
+    def vehicle_file(self) -> Path:
+        return (self.path.parent / self.spec.vehicle).resolve()
+
+    def mount_file(self, mount: str) -> Path:
+        return (self.path.parent / self.spec.mounts[mount]).resolve()
+
+    @property
+    def chunk_count(self) -> int:
+        return math.ceil(len(self.points) / self.spec.chunk_size)
+
+    def chunk(self, index: int) -> tuple[SweepPoint, ...]:
+        if not 0 <= index < self.chunk_count:
+            raise ValueError(f"{self.path}: chunk {index} does not exist (the sweep has {self.chunk_count})")
+        size = self.spec.chunk_size
+        return self.points[index * size : (index + 1) * size]
+
+    def overrides(self, point: SweepPoint) -> tuple[dict, dict]:
+        """The point's (mount, vehicle) overrides, keyed as in the files."""
+        mount, vehicle = {}, {}
+        for axis, value in zip(self.axes, point.values, strict=True):
+            target, key = axis.name.split(".", 1)
+            (mount if target == "mount" else vehicle)[key] = axis.text(value)
+        return mount, vehicle
+
+    def describe(self, point: SweepPoint) -> str:
+        values = ", ".join(f"{a.name}={a.text(v)}" for a, v in zip(self.axes, point.values, strict=True))
+        return f"point {point.point_id} (mount={point.mount}, {values})"
+
+    def load(self, point: SweepPoint):
+        """The point's validated (vehicle spec, mount spec); errors name the sweep file and point."""
+        mount_overrides, vehicle_overrides = self.overrides(point)
+        try:
+            return (
+                load_vehicle(self.vehicle_file, vehicle_overrides),
+                load_mount(self.mount_file(point.mount), mount_overrides),
+            )
+        except ParameterErrors as exc:
+            raise ParameterErrors(
+                [
+                    ParameterError(self.path, "parameters", f"{self.describe(point)}: {e.path}: {e.key}: {e.problem}")
+                    for e in exc.errors
+                ]
+            ) from None
+
+
+def _number_and_unit(value: str | float, path: Path, key: str) -> tuple[float, str]:
+    if isinstance(value, bool):
+        raise ParameterErrors([ParameterError(path, key, f"expected a quantity like '0.4 mm', got {value!r}")])
+    if isinstance(value, (int, float)):
+        number, unit = float(value), ""
+    else:
+        try:
+            number, unit = split_quantity(value)
+        except UnitError as exc:
+            raise ParameterErrors([ParameterError(path, key, str(exc))]) from None
+    if not math.isfinite(number):
+        raise ParameterErrors([ParameterError(path, key, f"is not a finite number: {value!r}")])
+    return number, unit
+
+
+def _one_unit(entries: list[tuple[float, str]], path: Path, key: str) -> str:
+    units = sorted({unit for _, unit in entries})
+    if len(units) > 1:
+        raise ParameterErrors(
+            [ParameterError(path, key, f"write every value of a parameter in one unit, got {', '.join(units)}")]
+        )
+    return units[0]
+
+
+def _axis(name: str, entry: GridAxis | RandomAxis, random: bool, path: Path) -> Axis:
+    key = f"parameters.{name}"
+    if random != isinstance(entry, RandomAxis):
+        wanted = "'low' and 'high'" if random else "'values' or 'start', 'stop' and 'num'"
+        sampling = "random sampling" if random else "a grid"
+        raise ParameterErrors([ParameterError(path, key, f"{sampling} needs {wanted}")])
+    if isinstance(entry, RandomAxis):
+        low, high = (_number_and_unit(v, path, key) for v in (entry.low, entry.high))
+        unit = _one_unit([low, high], path, key)
+        if not low[0] < high[0]:
+            raise ParameterErrors([ParameterError(path, key, f"low must be below high, got {low[0]!r}, {high[0]!r}")])
+        if entry.distribution == "log_uniform" and low[0] <= 0:
+            raise ParameterErrors([ParameterError(path, key, "log_uniform needs a positive low")])
+        return Axis(name, unit, None, low[0], high[0], entry.distribution)
+    if entry.values is not None:
+        entries = [_number_and_unit(v, path, key) for v in entry.values]
+        return Axis(name, _one_unit(entries, path, key), tuple(v for v, _ in entries))
+    start, stop = (_number_and_unit(v, path, key) for v in (entry.start, entry.stop))
+    unit = _one_unit([start, stop], path, key)
+    if entry.spacing == "log":
+        if start[0] <= 0 or stop[0] <= 0:
+            raise ParameterErrors([ParameterError(path, key, "log spacing needs positive start and stop")])
+        values = np.geomspace(start[0], stop[0], entry.num)
+    else:
+        values = np.linspace(start[0], stop[0], entry.num)
+    return Axis(name, unit, tuple(float(v) for v in values))
+
+
+def _points(spec: SweepFile, axes: tuple[Axis, ...]) -> tuple[SweepPoint, ...]:
+    if isinstance(spec.sampling, RandomSampling):
+        rng = np.random.default_rng(spec.sampling.seed)
+        columns = []
+        for axis in axes:
+            u = rng.random(spec.sampling.samples)
+            if axis.distribution == "log_uniform":
+                columns.append(np.exp(np.log(axis.low) + u * (np.log(axis.high) - np.log(axis.low))))
+            else:
+                columns.append(axis.low + u * (axis.high - axis.low))
+        combos = [tuple(float(c[i]) for c in columns) for i in range(spec.sampling.samples)]
+    else:
+        grids = np.meshgrid(*[np.array(a.values) for a in axes], indexing="ij")
+        combos = [tuple(float(g.flat[i]) for g in grids) for i in range(grids[0].size)]
+    points, point_id = [], 0
+    for mount in spec.mounts:
+        for combo in combos:
+            points.append(SweepPoint(point_id, mount, combo))
+            point_id += 1
+    return tuple(points)
+
+
+def load_sweep(path: Path | str) -> Sweep:
+    """Read and validate a sweep file and expand its points (cheap: no point is loaded yet; see
+    :func:`validate_points`). Errors name the file and the key."""
+    path = Path(path)
+    spec = _validate(SweepFile, read_yaml_mapping(path), path)
+    random = isinstance(spec.sampling, RandomSampling)
+    for key, relative in [("vehicle", spec.vehicle), *((f"mounts.{k}", v) for k, v in spec.mounts.items())]:
+        if not (path.parent / relative).is_file():
+            raise ParameterErrors([ParameterError(path, key, f"no such file: {(path.parent / relative).resolve()}")])
+    axes = tuple(_axis(name, entry, random, path) for name, entry in spec.parameters.items())
+    return Sweep(path, spec, axes, _points(spec, axes))
+
+
+def validate_points(sweep: Sweep, points=None) -> None:
+    """Load every point's vehicle and mount (all of them by default); raise every problem found."""
+    problems: list[ParameterError] = []
+    for point in sweep.points if points is None else points:
+        try:
+            sweep.load(point)
+        except ParameterErrors as exc:
+            problems += exc.errors
+    if problems:
+        raise ParameterErrors(problems)
+
+
+def point_table(sweep: Sweep):
+    """The points as a table: point_id, chunk, mount, then one column per parameter (in its unit)."""
+    import pandas as pd
+
+    rows = []
+    for point in sweep.points:
+        row = {"point_id": point.point_id, "chunk": point.point_id // sweep.spec.chunk_size, "mount": point.mount}
+        row.update({axis.column: value for axis, value in zip(sweep.axes, point.values, strict=True)})
+        rows.append(row)
+    return pd.DataFrame(rows)
