@@ -48,6 +48,8 @@ EXPECTED_OUTPUTS = [
     "figures/sweeps/decoupler_design_stiffness_map.png",
     "figures/sweeps/decoupler_design_tradeoff.png",
 ]
+
+
 @pytest.fixture(scope="module")
 def built(tmp_path_factory) -> Path:
     workdir = tmp_path_factory.mktemp("pipeline") / "repo"
