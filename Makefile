@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 
-.PHONY: all test install lint lock clean bench
+.PHONY: all test test-slurm install lint lock clean bench bench-sweep
 
 all: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES)
@@ -15,6 +15,12 @@ all: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -n 2 --dist loadgroup
+
+# The design sweep through a real SLURM: installs Debian's slurm-wlm, slurmdbd, munge and
+# mariadb-server if missing (root), starts a single-node cluster on 127.0.0.1, runs the SLURM tests
+# and the sweep benchmark, and stops every daemon again (tools/slurm/test.sh).
+test-slurm: $(STAMP)
+	bash tools/slurm/test.sh
 
 install: $(STAMP)
 
@@ -30,6 +36,10 @@ $(STAMP): requirements.lock pyproject.toml
 # measured in one run; about half an hour, most of it the reference).
 bench: $(STAMP)
 	$(BIN)/hydromount bench --pipeline
+
+# A sweep's throughput through Snakemake on 1 and 2 cores (add --slurm with a SLURM running).
+bench-sweep: $(STAMP)
+	$(BIN)/hydromount sweep bench sweeps/decoupler_design.yaml
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests

@@ -150,15 +150,17 @@ def test_a_point_at_the_file_values_equals_the_fig8_sweep(tmp_path):
     np.testing.assert_allclose(got, reference["magnitude_N_per_m"].to_numpy(), rtol=1e-9)  # CSV: 10 digits
 
 
-def test_more_track_loss_damps_the_engine_bounce_more(tmp_path):
-    """Physics: raising the inertia track's turbulent resistance raises the engine-bounce damping
-    (plate at a stop, track loss at its describing-function value for 1 mm)."""
+@pytest.mark.parametrize("network", ["quasi_linear_estimate", "linearised"])
+def test_more_track_loss_damps_the_engine_bounce_more(tmp_path, network):
+    """Physics: raising the inertia track's turbulent resistance raises the engine-bounce damping at
+    1 mm, seen through the quasi-linear fit of the rig K* and through the linearised network (plate
+    at a stop, track loss at its describing-function value)."""
     path = _write_sweep(
         tmp_path,
         parameters={"mount.track_turbulent_resistance": {"values": ["2e11 Pa*s^2/m^6", "2e12 Pa*s^2/m^6"]}},
         outputs={
-            "dynamic_stiffness": {"amplitudes_pp_mm": [1.0], "freqs_hz": [6.0, 8.0, 10.0, 12.0]},
-            "modes": {"amplitude_pp_mm": 1.0},
+            "dynamic_stiffness": {"amplitudes_pp_mm": [1.0], "freqs_hz": [2.0, 5.0, 8.0, 12.0, 20.0, 35.0]},
+            "modes": {"amplitude_pp_mm": 1.0, "network": network},
         },
     )
     sweep = load_sweep(path)
@@ -276,3 +278,26 @@ def test_a_truncated_chunk_file_is_refused(tmp_path):
         read_chunk(sweep, 0, out)
     with pytest.raises(IncompleteSweep, match="has not been computed"):
         gather(sweep, [tmp_path / "chunks" / "missing.csv"])
+
+
+def test_the_quasi_linear_estimate_of_the_fluid_mount_gives_table4s_vehicle(tmp_path):
+    """Two routes to the same vehicle: the fluid mount at its own values, estimated from its rig K*
+    at 2 mm p-p (the calibration point, paper_notes.md A11), against the quasi-linear mount D file.
+    The engine-bounce mode agrees within 3 % in frequency and 10 % in damping."""
+    from hydromount.model import load_network
+    from hydromount.studies.modal_tables import modal_table
+
+    path = _write_sweep(
+        tmp_path,
+        parameters={"mount.decoupler_gap": {"values": ["0.5 mm"]}},
+        outputs={
+            "dynamic_stiffness": {"amplitudes_pp_mm": [2.0], "freqs_hz": [float(f) for f in range(1, 51, 3)]},
+            "modes": {"amplitude_pp_mm": 2.0},
+        },
+    )
+    sweep = load_sweep(path)
+    bounce = engine_bounce(gather(sweep, [_run(sweep, 0, tmp_path)])).iloc[0]
+    table4 = modal_table(load_network(PARAMS / "vehicle_half.yaml", PARAMS / "mount_quasilinear_D.yaml"))
+    paper_mode = table4[table4["mode"] == bounce["mode"]].iloc[0]
+    assert bounce["natural_frequency_hz"] == pytest.approx(paper_mode["fn_hz"], rel=0.03)
+    assert bounce["damping_ratio_pct"] == pytest.approx(paper_mode["zeta_pct"], rel=0.10)

@@ -11,6 +11,6 @@ parameters:
   mount.k_r: {values: [300 N/mm, 450 N/mm]}
 chunk_size: 2
 outputs:
-  dynamic_stiffness: {amplitudes_pp_mm: [0.1, 1.0], freqs_hz: [5, 20, 40]}
+  dynamic_stiffness: {amplitudes_pp_mm: [0.1, 1.0], freqs_hz: [4, 8, 12, 20, 40]}
   modes: {amplitude_pp_mm: 1.0}
   transmitted_force: {force_amplitude_n: 1000, freq_hz: 10, duration_s: 1.5, periods: 5}

@@ -94,6 +94,39 @@ def cmd_plot(args) -> None:
         write_csv(tradeoff_table(table, sweep), args.tradeoff_table)
 
 
+def cmd_bench(args) -> None:
+    import pandas as pd
+
+    from hydromount.cli import UsageError
+    from hydromount.io import write_csv
+    from hydromount.sweeps.bench import slurm_available, sweep_benchmark
+
+    sweep = _sweep(args)
+    slurm = None
+    if args.slurm:
+        if not slurm_available():
+            raise UsageError("--slurm: no SLURM controller answers 'scontrol ping' (make test-slurm starts one)")
+        slurm = {
+            "profile": Path(args.slurm_profile),
+            "account": args.account,
+            "partition": args.partition,
+            "cpus": args.slurm_cpus,
+            "args": ["--slurm-init-seconds-before-status-checks", str(args.status_check_s)],
+        }
+    table = sweep_benchmark(sweep, tuple(args.cores), slurm, say=print)
+    pd.set_option("display.width", 200)
+    print(table.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    local = table[table["executor"] == "local"].set_index("slots")["points_per_s"]
+    if 1 in local.index:
+        for slots, rate in local.items():
+            print(f"local, {slots} core(s): {rate:.3g} points/s, {rate / local[1]:.2f}x one core")
+        if slurm:
+            rate = table.loc[table["executor"] == "slurm", "points_per_s"].iloc[0]
+            print(f"SLURM ({args.slurm_cpus} CPUs): {rate:.3g} points/s, {rate / local[1]:.2f}x one local core")
+    if args.out:
+        write_csv(table, args.out)
+
+
 def add_commands(sub) -> None:
     """Add ``sweep`` and its subcommands to the ``hydromount`` parser."""
     sweep = sub.add_parser(
@@ -134,3 +167,20 @@ def add_commands(sub) -> None:
     p.add_argument("--mount", help="the mount label the map shows (default: the sweep file's first)")
     p.add_argument("--tradeoff", help="trade-off figure (PNG, PDF or SVG)")
     p.add_argument("--tradeoff-table", help="the trade-off's numbers (CSV)")
+
+    p = command(
+        "bench",
+        "throughput through Snakemake (points/s) on 1 and 2 local cores and, with --slurm, through SLURM, "
+        "and the scheduling overhead per chunk; each run in a fresh copy of the repository",
+        cmd_bench,
+    )
+    p.add_argument("--cores", type=int, nargs="+", default=[1, 2], help="local core counts (default: 1 2)")
+    p.add_argument("--slurm", action="store_true", help="also run through SLURM (a controller must answer)")
+    p.add_argument("--slurm-profile", default="profiles/slurm", help="SLURM profile (default: %(default)s)")
+    p.add_argument("--account", default="hydromount", help="SLURM account (default: %(default)s, the test cluster's)")
+    p.add_argument("--partition", default="local", help="SLURM partition (default: %(default)s, the test cluster's)")
+    p.add_argument("--slurm-cpus", type=int, default=2, help="CPUs the SLURM jobs share (default: %(default)s)")
+    p.add_argument(
+        "--status-check-s", type=int, default=2, help="seconds before the executor's first sacct query (default: 2)"
+    )
+    p.add_argument("--out", help="also write the table to this CSV")

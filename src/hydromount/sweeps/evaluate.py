@@ -5,7 +5,8 @@ columns ``amplitude_pp_mm, freq_hz, mode`` (empty where they do not apply).
   (the steady-state solver of the sweep file for a non-linear mount, Eq. 6's F_T over the imposed
   displacement; the exact blocked stiffness for a linear one).
 - ``modes``: natural frequency [Hz] and damping ratio [%] of each underdamped mode of the vehicle with
-  the mount's linear network, labelled as in Tables 3-4, and the engine's share of its kinetic
+  a linear model of the mount (by default the quasi-linear mount fitted to the point's own rig K*,
+  as the paper goes from Fig. 8 to Table 4), labelled as in Tables 3-4, and the engine's share of its kinetic
   energy (which mode is the engine bounce, :func:`engine_bounce`).
 - ``transmitted_force``: the peak |F_T| [N] and the amplitude of its fundamental over the last whole
   periods of a record from rest under the harmonic engine force.
@@ -67,10 +68,36 @@ def dynamic_stiffness_rows(spec, amplitudes_pp_mm, freqs_hz, solver: str) -> lis
     return rows
 
 
-def modes_rows(vehicle, spec, output: ModesOutput) -> list[dict]:
-    """Frequencies and damping of the underdamped modes, by label."""
+def _estimated_mount(rows: list[dict], amplitude_pp_mm: float):
+    """The quasi-linear mount fitted to the point's K*(f) rows at one amplitude, and the fit's rms
+    relative misfit (:func:`hydromount.analysis.estimation.fit_quasi_linear`)."""
+    from hydromount.analysis.estimation import fit_quasi_linear
+    from hydromount.params import QuasiLinearMountSpec
+
+    at = [r for r in rows if r["amplitude_pp_mm"] == amplitude_pp_mm]
+    freqs = np.array([r["freq_hz"] for r in at if r["quantity"] == "magnitude"])
+    magnitude = np.array([r["value"] for r in at if r["quantity"] == "magnitude"])
+    angle = np.radians([r["value"] for r in at if r["quantity"] == "loss_angle"])
+    fit = fit_quasi_linear(freqs, magnitude * np.exp(1j * angle))
+    units = {"k_r": "N/m", "b_r": "N*s/m", "k_1": "N/m", "b_ie": "N*s/m", "m_ie": "kg"}
+    spec = QuasiLinearMountSpec(
+        type="quasi_linear",
+        name=f"quasi-linear estimate at {amplitude_pp_mm:g} mm",
+        excitation_pp=f"{amplitude_pp_mm!r} mm",
+        **{name: f"{float(value)!r} {units[name]}" for name, value in fit.as_dict().items()},
+    )
+    return mount_from_spec(spec), fit.rms_relative_misfit
+
+
+def modes_rows(vehicle, spec, output: ModesOutput, rig_rows: list[dict] | None = None) -> list[dict]:
+    """Frequencies, damping and engine energy share of the underdamped modes, by label.
+    ``rig_rows``: the point's dynamic-stiffness rows (for the quasi-linear estimate)."""
+    rows = []
     mount = mount_from_spec(spec)
-    if _nonlinear(spec):
+    if _nonlinear(spec) and output.network == "quasi_linear_estimate":
+        mount, misfit = _estimated_mount(rig_rows or [], output.amplitude_pp_mm)
+        rows.append(_row("modes", "estimate_rms_misfit", "1", misfit, amplitude_pp_mm=output.amplitude_pp_mm))
+    elif _nonlinear(spec):
         options = {}
         if output.amplitude_pp_mm is not None:
             options = {"coupled": True, "amplitude_pp_m": output.amplitude_pp_mm * 1e-3}
@@ -78,7 +105,6 @@ def modes_rows(vehicle, spec, output: ModesOutput) -> list[dict]:
     network = assemble(vehicle, mount)
     modal, labels = labelled_modes(network)
     engine = network.index(vehicle.mount_slot.engine)
-    rows = []
     for mode, label in zip(modal.modes, labels, strict=True):
         rows.append(_row("modes", "natural_frequency", "Hz", mode.freq_hz, mode=label))
         rows.append(_row("modes", "damping_ratio", "%", mode.zeta_pct, mode=label))
@@ -125,7 +151,7 @@ def evaluate_point(vehicle, spec, outputs: Outputs, solver: str) -> list[dict]:
         o = outputs.dynamic_stiffness
         rows += dynamic_stiffness_rows(spec, o.amplitudes_pp_mm, o.freqs_hz, solver)
     if outputs.modes is not None:
-        rows += modes_rows(vehicle, spec, outputs.modes)
+        rows += modes_rows(vehicle, spec, outputs.modes, rows)
     if outputs.transmitted_force is not None:
         rows += transmitted_force_rows(vehicle, spec, outputs.transmitted_force)
     return rows

@@ -3,7 +3,6 @@ between engine-bounce damping and high-frequency stiffness. Gathered table in, f
 
 from __future__ import annotations
 
-import numpy as np
 import pandas as pd
 
 from hydromount.plots import apply_style, plt
@@ -18,22 +17,26 @@ def _stiffness(table: pd.DataFrame, quantity: str) -> pd.DataFrame:
     return rows
 
 
-def _map_panel(ax, fig, points: pd.DataFrame, x: str, y: str | None, value: str, label: str, cmap: str):
-    """A map of ``value`` over one or two parameters: a mesh for a full grid, else coloured dots."""
+def _map_panel(ax, fig, points: pd.DataFrame, x, y, value: str, label: str, cmap: str):
+    """A map of ``value`` over one or two parameters (:class:`Axis`): a mesh for a full grid, else
+    coloured dots; a log-spaced parameter on a log axis."""
     if y is None:
-        ordered = points.sort_values(x)
-        ax.plot(ordered[x], ordered[value], "o-", color="#1f5fa8", ms=3)
+        ordered = points.sort_values(x.column)
+        ax.plot(ordered[x.column], ordered[value], "o-", color="#1f5fa8", ms=3)
         ax.set_ylabel(label)
-        return
-    grid = points.pivot_table(index=y, columns=x, values=value, aggfunc="first")
-    if grid.notna().all().all() and grid.size == len(points):
-        mesh = ax.pcolormesh(grid.columns, grid.index, grid.to_numpy(), shading="nearest", cmap=cmap)
-        if np.all(np.diff(grid.index) > 0) and grid.index.min() > 0 and grid.index.max() / grid.index.min() > 20:
-            ax.set_yscale("log")
     else:
-        mesh = ax.scatter(points[x], points[y], c=points[value], cmap=cmap, s=18)
-    fig.colorbar(mesh, ax=ax, label=label)
-    ax.set_ylabel(y)
+        grid = points.pivot_table(index=y.column, columns=x.column, values=value, aggfunc="first")
+        if grid.notna().all().all() and grid.size == len(points):
+            mesh = ax.pcolormesh(grid.columns, grid.index, grid.to_numpy(), shading="nearest", cmap=cmap)
+        else:
+            mesh = ax.scatter(points[x.column], points[y.column], c=points[value], cmap=cmap, s=18)
+        fig.colorbar(mesh, ax=ax, label=label)
+        ax.set_ylabel(y.label)
+        if y.log:
+            ax.set_yscale("log")
+    ax.set_xlabel(x.label)
+    if x.log:
+        ax.set_xscale("log")
 
 
 def stiffness_map_figure(table: pd.DataFrame, sweep: Sweep, mount: str | None = None) -> plt.Figure:
@@ -43,14 +46,14 @@ def stiffness_map_figure(table: pd.DataFrame, sweep: Sweep, mount: str | None = 
     apply_style()
     mount = mount or next(iter(sweep.spec.mounts))
     table = table[table["mount"] == mount]
-    x = sweep.axes[0].column
-    y = sweep.axes[1].column if len(sweep.axes) > 1 else None
+    x = sweep.axes[0]
+    y = sweep.axes[1] if len(sweep.axes) > 1 else None
     magnitude = _stiffness(table, "magnitude")
     loss = _stiffness(table, "loss_angle")
     amplitudes = sorted(magnitude["amplitude_pp_mm"].unique())
     f_high = magnitude["freq_hz"].max()
-    fig, axes = plt.subplots(len(amplitudes), 2, figsize=(8.0, 2.8 * len(amplitudes)), squeeze=False)
-    keys = ["point_id", x] + ([y] if y else [])
+    fig, axes = plt.subplots(len(amplitudes), 2, figsize=(9.0, 3.0 * len(amplitudes) + 0.6), squeeze=False)
+    keys = ["point_id", x.column] + ([y.column] if y else [])
     for row, amplitude in enumerate(amplitudes):
         at = magnitude[(magnitude["amplitude_pp_mm"] == amplitude) & (magnitude["freq_hz"] == f_high)]
         high = at[keys].assign(k_n_per_mm=at["value"].to_numpy() / 1e3)
@@ -59,8 +62,7 @@ def stiffness_map_figure(table: pd.DataFrame, sweep: Sweep, mount: str | None = 
         _map_panel(axes[row, 1], fig, peak, x, y, "value", "largest loss angle [deg]", "magma")
         for ax in axes[row]:
             ax.set_title(f"{amplitude:g} mm p-p", fontsize=9)
-            ax.set_xlabel(x)
-    fig.suptitle(f"{sweep.name}: dynamic stiffness of mount '{mount}' over the swept parameters")
+    fig.suptitle(f"{sweep.name}: rig dynamic stiffness of mount '{mount}' over the swept parameters")
     fig.tight_layout()
     return fig
 
@@ -98,14 +100,14 @@ def tradeoff_figure(table: pd.DataFrame, sweep: Sweep) -> plt.Figure:
     first swept parameter; the Pareto front (more damping for no more stiffness) joined."""
     apply_style()
     data = tradeoff_table(table, sweep)
-    colour = sweep.axes[0].column
+    colour = sweep.axes[0]
     fig, ax = plt.subplots(figsize=(6.0, 4.2))
     markers = ["o", "s", "^", "D", "v"]
     for k, (mount, rows) in enumerate(data.groupby("mount", sort=False)):
         dots = ax.scatter(
             rows["damping_ratio_pct"],
             rows["high_freq_stiffness_N_per_m"] / 1e3,
-            c=rows[colour],
+            c=rows[colour.column],
             cmap="viridis",
             marker=markers[k % len(markers)],
             s=28,
@@ -113,7 +115,7 @@ def tradeoff_figure(table: pd.DataFrame, sweep: Sweep) -> plt.Figure:
         )
         front = rows[rows["pareto"]].sort_values("damping_ratio_pct")
         ax.plot(front["damping_ratio_pct"], front["high_freq_stiffness_N_per_m"] / 1e3, "-", color="0.4", lw=0.8)
-    fig.colorbar(dots, ax=ax, label=colour)
+    fig.colorbar(dots, ax=ax, label=colour.label)
     a, f = data["stiffness_amplitude_pp_mm"].iloc[0], data["stiffness_freq_hz"].iloc[0]
     ax.set_xlabel("engine-bounce damping ratio [%]")
     ax.set_ylabel(f"|K*| at {f:g} Hz, {a:g} mm p-p [N/mm]")

@@ -98,11 +98,19 @@ class DynamicStiffnessOutput(_Frozen):
 
 
 class ModesOutput(_Frozen):
-    """Modal frequencies and damping of the vehicle with the mount's linear network: the
-    small-amplitude one, or (``amplitude_pp_mm``) the plate held at a stop with the track loss at
-    its describing-function value for that mount amplitude (paper_notes.md, A21)."""
+    """Modal frequencies and damping of the vehicle with a linear model of the mount at
+    ``amplitude_pp_mm`` (paper_notes.md, A21), by ``network``:
+
+    - ``quasi_linear_estimate`` (default): the quasi-linear mount fitted to the point's own rig K*(f)
+      at that amplitude, the paper's route from Fig. 8 to Table 4 (needs the amplitude among the
+      dynamic-stiffness amplitudes, whose frequencies the fit uses, at least 5);
+    - ``linearised``: the mount's small-amplitude network (no amplitude), or with an amplitude the
+      plate held at a stop and the track loss at its describing-function value there.
+
+    A linear mount (rubber, quasi-linear) is used as it is."""
 
     amplitude_pp_mm: float | None = Field(default=None, gt=0)
+    network: Literal["quasi_linear_estimate", "linearised"] = "quasi_linear_estimate"
 
 
 class TransmittedForceOutput(_Frozen):
@@ -136,6 +144,15 @@ class Outputs(_Frozen):
     def _something(self):
         if self.dynamic_stiffness is None and self.modes is None and self.transmitted_force is None:
             raise ValueError("ask for at least one of: dynamic_stiffness, modes, transmitted_force")
+        if self.modes is not None and self.modes.network == "quasi_linear_estimate":
+            rig, amplitude = self.dynamic_stiffness, self.modes.amplitude_pp_mm
+            if amplitude is None or rig is None or amplitude not in rig.amplitudes_pp_mm:
+                raise ValueError(
+                    "modes.network quasi_linear_estimate fits the rig's K* at modes.amplitude_pp_mm: give that "
+                    "amplitude, and list it in dynamic_stiffness.amplitudes_pp_mm"
+                )
+            if len(rig.freqs_hz) < 5:
+                raise ValueError("modes.network quasi_linear_estimate needs at least 5 dynamic_stiffness.freqs_hz")
         return self
 
 
@@ -161,6 +178,14 @@ class Axis:
     low: float = math.nan
     high: float = math.nan
     distribution: str = "uniform"
+    log: bool = False
+    """Spaced (or sampled) logarithmically: figures draw this axis on a log scale."""
+
+    @property
+    def label(self) -> str:
+        """For figures: ``decoupler_gap [mm]``."""
+        key = self.name.split(".", 1)[1]
+        return f"{key} [{self.unit}]" if self.unit else key
 
     @property
     def column(self) -> str:
@@ -283,7 +308,7 @@ def _axis(name: str, entry: GridAxis | RandomAxis, random: bool, path: Path) -> 
             raise ParameterErrors([ParameterError(path, key, f"low must be below high, got {low[0]!r}, {high[0]!r}")])
         if entry.distribution == "log_uniform" and low[0] <= 0:
             raise ParameterErrors([ParameterError(path, key, "log_uniform needs a positive low")])
-        return Axis(name, unit, None, low[0], high[0], entry.distribution)
+        return Axis(name, unit, None, low[0], high[0], entry.distribution, log=entry.distribution == "log_uniform")
     if entry.values is not None:
         entries = [_number_and_unit(v, path, key) for v in entry.values]
         return Axis(name, _one_unit(entries, path, key), tuple(v for v, _ in entries))
@@ -295,7 +320,8 @@ def _axis(name: str, entry: GridAxis | RandomAxis, random: bool, path: Path) -> 
         values = np.geomspace(start[0], stop[0], entry.num)
     else:
         values = np.linspace(start[0], stop[0], entry.num)
-    return Axis(name, unit, tuple(float(v) for v in values))
+    # 12 significant digits: 0.3, not linspace's 0.30000000000000004, in tables and file values
+    return Axis(name, unit, tuple(float(f"{v:.12g}") for v in values), log=entry.spacing == "log")
 
 
 def _points(spec: SweepFile, axes: tuple[Axis, ...]) -> tuple[SweepPoint, ...]:
