@@ -153,3 +153,25 @@ def test_ruff_is_clean():
     ruff = shutil.which("ruff", path=str(Path(sys.executable).parent)) or "ruff"
     result = subprocess.run([ruff, "check", "src", "tests", "tools"], capture_output=True, text=True, cwd=REPO)
     assert result.returncode == 0, result.stdout
+
+
+def test_design_sweep_supports_what_the_notebook_says(built):
+    """notebooks/design_sweeps.ipynb and paper_notes.md A21 read these off the example sweep: a gap
+    that closes at 0.2 mm p-p more than doubles the 50 Hz stiffness; more track loss raises the
+    engine-bounce damping at every gap without changing that stiffness, and raises the force sent to
+    the body at 10 Hz; a smaller gap gives no more damping."""
+    trade = pd.read_csv(built / "results" / "sweeps" / "decoupler_design" / "tradeoff.csv")
+    gap, loss = "mount.decoupler_gap_mm", "mount.track_turbulent_resistance_Pa_s2_per_m6"
+    stiffness = trade.groupby(gap)["high_freq_stiffness_N_per_m"]
+    assert stiffness.min().loc[0.1] > 2 * stiffness.max().loc[0.5]
+    assert (stiffness.max() / stiffness.min() - 1 < 1e-3).all()  # the track loss leaves it alone
+    for _, rows in trade.groupby(gap):
+        ordered = rows.sort_values(loss)
+        assert ordered["damping_ratio_pct"].is_monotonic_increasing
+        assert ordered["transmitted_force_fundamental_N"].is_monotonic_increasing  # the price at 10 Hz
+    for _, rows in trade.groupby(loss):
+        ordered = rows.sort_values(gap)["damping_ratio_pct"].to_numpy()
+        assert ordered[0] <= ordered[-1]
+    table = pd.read_csv(built / "results" / "sweeps" / "decoupler_design" / "table.csv")
+    points = len(trade)
+    assert table["point_id"].nunique() == points == 20

@@ -12,7 +12,7 @@ import pytest
 from conftest import REPO
 from repo_copy import copy_repo, snakemake
 
-from hydromount.sweeps.bench import slurm_available, slurm_profile
+from hydromount.sweeps.bench import chunk_job_ids, sacct, slurm_available, slurm_profile
 from hydromount.sweeps.spec import load_sweep
 
 pytestmark = pytest.mark.slurm
@@ -43,21 +43,11 @@ def slurm_run(tmp_path_factory):
 def test_every_chunk_ran_as_a_completed_slurm_job(slurm_run):
     work, run = slurm_run
     sweep = load_sweep(work / SWEEP)
-    job_ids = []
-    for k in range(sweep.chunk_count):
-        log = (work / "logs" / "sweeps" / sweep.name / f"chunk_{k:04d}.log").read_text()
-        assert " in SLURM job " in log, log
-        job_ids.append(log.split(" in SLURM job ", 1)[1].split()[0])
-    assert len(set(job_ids)) == sweep.chunk_count
-    accounted = subprocess.run(
-        ["sacct", "-X", "-n", "-P", "-j", ",".join(job_ids), "--format=JobIDRaw,State,Account,Partition"],
-        capture_output=True,
-        text=True,
-        check=True,
-        timeout=60,
-    ).stdout.split()
-    assert sorted(line.split("|")[0] for line in accounted) == sorted(job_ids)
-    assert all(line.split("|")[1:] == ["COMPLETED", "hydromount", "local"] for line in accounted), accounted
+    job_ids = list(chunk_job_ids(work, sweep))  # raises if a chunk's log names no SLURM job
+    assert len(job_ids) == sweep.chunk_count
+    accounted = sacct(job_ids, ["JobIDRaw", "State", "Account", "Partition"])
+    assert sorted(row[0] for row in accounted) == sorted(job_ids)
+    assert all(row[1:] == ["COMPLETED", "hydromount", "local"] for row in accounted), accounted
     # The plan and the gather went through SLURM too: the executor submitted every job.
     submitted = run.stdout.count("has been submitted with SLURM jobid") + run.stderr.count(
         "has been submitted with SLURM jobid"

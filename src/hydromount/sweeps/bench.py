@@ -50,8 +50,8 @@ def _chunk_seconds(work: Path, sweep: Sweep) -> list[float]:
     return seconds
 
 
-def _slurm_jobs(work: Path, sweep: Sweep) -> pd.DataFrame:
-    """sacct's submit, start and end of each chunk's SLURM job (the ids the chunk logs name)."""
+def chunk_job_ids(work: Path, sweep: Sweep) -> dict[str, int]:
+    """{SLURM job id: chunk index}, from the line each chunk's log writes ("... in SLURM job N")."""
     ids = {}
     for k in range(sweep.chunk_count):
         log = (work / "logs" / "sweeps" / sweep.name / f"chunk_{k:04d}.log").read_text()
@@ -59,16 +59,26 @@ def _slurm_jobs(work: Path, sweep: Sweep) -> pd.DataFrame:
         if marker not in log:
             raise RuntimeError(f"chunk {k} did not run in a SLURM job (its log names none)")
         ids[log.split(marker, 1)[1].split()[0]] = k
+    return ids
+
+
+def sacct(job_ids, fields: list[str]) -> list[list[str]]:
+    """The accounting's ``fields`` of each job (allocations only, ``sacct -X``), one list per job."""
     out = subprocess.run(
-        ["sacct", "-X", "-n", "-P", "-j", ",".join(ids), "--format=JobIDRaw,State,Submit,Start,End"],
+        ["sacct", "-X", "-n", "-P", "-j", ",".join(job_ids), f"--format={','.join(fields)}"],
         capture_output=True,
         text=True,
         check=True,
         timeout=60,
     ).stdout
+    return [line.split("|") for line in out.strip().splitlines()]
+
+
+def _slurm_jobs(work: Path, sweep: Sweep) -> pd.DataFrame:
+    """sacct's submit, start and end of each chunk's SLURM job (the ids the chunk logs name)."""
+    ids = chunk_job_ids(work, sweep)
     rows = []
-    for line in out.strip().splitlines():
-        job, state, submit, start, end = line.split("|")
+    for job, state, submit, start, end in sacct(ids, ["JobIDRaw", "State", "Submit", "Start", "End"]):
         rows.append(
             {
                 "chunk": ids[job],

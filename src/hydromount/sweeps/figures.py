@@ -79,6 +79,10 @@ def tradeoff_table(table: pd.DataFrame, sweep: Sweep) -> pd.DataFrame:
     params = table.drop_duplicates("point_id")[["point_id", "mount", *[a.column for a in sweep.axes]]]
     out = params.merge(bounce, on="point_id").merge(stiff, on="point_id")
     out["stiffness_amplitude_pp_mm"], out["stiffness_freq_hz"] = a_min, f_high
+    force = table[(table["output"] == "transmitted_force") & (table["quantity"] == "fundamental")]
+    if not force.empty:
+        force = force[["point_id", "value"]].rename(columns={"value": "transmitted_force_fundamental_N"})
+        out = out.merge(force, on="point_id")
     pareto = []
     for row in out.itertuples():
         same = out[out["mount"] == row.mount]
@@ -95,32 +99,48 @@ def tradeoff_table(table: pd.DataFrame, sweep: Sweep) -> pd.DataFrame:
     return out
 
 
-def tradeoff_figure(table: pd.DataFrame, sweep: Sweep) -> plt.Figure:
-    """Engine-bounce damping against high-frequency stiffness, one dot per point, coloured by the
-    first swept parameter; the Pareto front (more damping for no more stiffness) joined."""
-    apply_style()
-    data = tradeoff_table(table, sweep)
-    colour = sweep.axes[0]
-    fig, ax = plt.subplots(figsize=(6.0, 4.2))
+def _tradeoff_panel(ax, data: pd.DataFrame, y: str, scale: float, colour, pareto: bool):
     markers = ["o", "s", "^", "D", "v"]
+    dots = None
     for k, (mount, rows) in enumerate(data.groupby("mount", sort=False)):
         dots = ax.scatter(
             rows["damping_ratio_pct"],
-            rows["high_freq_stiffness_N_per_m"] / 1e3,
+            rows[y] / scale,
             c=rows[colour.column],
             cmap="viridis",
             marker=markers[k % len(markers)],
             s=28,
             label=mount,
         )
-        front = rows[rows["pareto"]].sort_values("damping_ratio_pct")
-        ax.plot(front["damping_ratio_pct"], front["high_freq_stiffness_N_per_m"] / 1e3, "-", color="0.4", lw=0.8)
-    fig.colorbar(dots, ax=ax, label=colour.label)
-    a, f = data["stiffness_amplitude_pp_mm"].iloc[0], data["stiffness_freq_hz"].iloc[0]
+        if pareto:
+            front = rows[rows["pareto"]].sort_values("damping_ratio_pct")
+            ax.plot(front["damping_ratio_pct"], front[y] / scale, "-", color="0.4", lw=0.8)
     ax.set_xlabel("engine-bounce damping ratio [%]")
-    ax.set_ylabel(f"|K*| at {f:g} Hz, {a:g} mm p-p [N/mm]")
-    ax.set_title(f"{sweep.name}: damping vs high-frequency stiffness (line: Pareto front)")
+    return dots
+
+
+def tradeoff_figure(table: pd.DataFrame, sweep: Sweep) -> plt.Figure:
+    """Engine-bounce damping against high-frequency stiffness (and, when the sweep computes it,
+    against the transmitted force's fundamental at the engine frequency), one dot per point,
+    coloured by the first swept parameter; the stiffness panel joins the Pareto front (more damping
+    for no more stiffness)."""
+    apply_style()
+    data = tradeoff_table(table, sweep)
+    colour = sweep.axes[0]
+    with_force = "transmitted_force_fundamental_N" in data.columns
+    fig, axes = plt.subplots(1, 2 if with_force else 1, figsize=(10.0 if with_force else 6.0, 4.2), squeeze=False)
+    a, f = data["stiffness_amplitude_pp_mm"].iloc[0], data["stiffness_freq_hz"].iloc[0]
+    dots = _tradeoff_panel(axes[0, 0], data, "high_freq_stiffness_N_per_m", 1e3, colour, pareto=True)
+    axes[0, 0].set_ylabel(f"|K*| at {f:g} Hz, {a:g} mm p-p [N/mm]")
+    axes[0, 0].set_title("damping vs high-frequency stiffness (line: Pareto front)", fontsize=9)
+    if with_force:
+        force = sweep.spec.outputs.transmitted_force
+        _tradeoff_panel(axes[0, 1], data, "transmitted_force_fundamental_N", 1.0, colour, pareto=False)
+        axes[0, 1].set_ylabel(f"F_T at {force.freq_hz:g} Hz under {force.force_amplitude_n:g} N [N]")
+        axes[0, 1].set_title("damping vs force sent to the body at the engine frequency", fontsize=9)
+    fig.colorbar(dots, ax=axes[0, -1], label=colour.label)
     if data["mount"].nunique() > 1:
-        ax.legend(title="mount")
+        axes[0, 0].legend(title="mount")
+    fig.suptitle(f"{sweep.name}: design trade-offs")
     fig.tight_layout()
     return fig
