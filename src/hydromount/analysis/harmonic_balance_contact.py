@@ -78,6 +78,8 @@ class ContactHarmonicSolution:
     """Share of the samples with the plate at a stop (DLFT's active set)."""
     max_penetration: float
     """Largest excursion of the plate's series beyond a stop, over the gap length (on 8x the samples)."""
+    switches_per_period: float
+    """Changes of the active set (free <-> at a stop) over the samples of one period."""
 
     @property
     def open_fraction(self) -> float:
@@ -281,7 +283,6 @@ class ClearanceBalance:
         sys = self.system
         n, w = self.n, self.width
         z, dz, ddz, x, v, upper, lower, weight = state
-        eq_scale = sys.equation_scale(amplitude, omega)
         unk_scale = sys.unknown_scale(amplitude, omega)
         e0 = self.e
         e1 = omega * self.d.T @ self.e
@@ -319,7 +320,6 @@ class ClearanceBalance:
         for j in range(n):
             if np.any(gradient[j]):
                 jacobian[row, j * w : (j + 1) * w] = (e0 * gradient[j]).mean(axis=1) * omega
-        del eq_scale
         return jacobian
 
     # -- Newton --------------------------------------------------------------------------------------
@@ -353,6 +353,7 @@ class ClearanceBalance:
                 )
         c, state, norm, _, _ = found
         z, dz, ddz, x, v, upper, lower, _ = state
+        mode = upper.astype(int) - lower.astype(int)
         force = sys.transmitted_force(z, x, v)
         first = 2.0 * np.mean(force * self._sin) + 2j * np.mean(force * self._cos)
         return ContactHarmonicSolution(
@@ -366,6 +367,7 @@ class ClearanceBalance:
             residual=norm,
             contact_fraction=float(np.mean(upper | lower)),
             max_penetration=self.penetration(c),
+            switches_per_period=float(np.count_nonzero(np.diff(mode, append=mode[:1]))),
         )
 
     def _smoothed_start(self, c, omega, amplitude, max_iterations):

@@ -48,11 +48,17 @@ def rig_model(spec, amplitude_pp_m: float):
 RIG_SOLVERS = ("shooting", "reference", "harmonic_balance")
 """Steady-state solvers on the rig: Newton shooting on the compiled integrator (fast), waiting for
 the transient to decay with scipy's Radau (the reference, the oracle of the tests), and harmonic
-balance (smooth models only: the fluid model with a fixed decoupler)."""
+balance (the fluid model with a fixed decoupler: smooth, :mod:`hydromount.analysis.harmonic_balance`;
+the clearance models, the free decoupler and the approximate model: with a dynamic Lagrangian contact
+at the stops, :mod:`hydromount.analysis.harmonic_balance_contact`)."""
 HARMONIC_BALANCE_HARMONICS = 40
 """Harmonics of the balance in a sweep. At 3 mm, 15 Hz, where the vacuum stage's sharp knee is in
 every cycle, K* (magnitude and phase together) is within 0.15 % of shooting with 40, 0.55 % with 20
 and 0.012 % with 80 (tests/test_fast_solvers.py)."""
+CLEARANCE_BALANCE_HARMONICS = 40
+"""Harmonics of the clearance models' balance in a sweep (DLFT contact). Against shooting at 2-30 Hz,
+0.5 and 2 mm: within 0.07 % in abs(K*) and 0.03 deg with 40 (paper_notes.md, A21;
+tests/test_harmonic_balance_contact.py)."""
 
 
 def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "shooting") -> pd.DataFrame:
@@ -86,13 +92,17 @@ def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "s
 def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
     from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
 
-    if not isinstance(model, FluidMountModel) or not model.fixed:
-        raise ValueError("harmonic balance needs a smooth model: the fluid mount with 'decoupler: fixed'")
-    balance = FixedDecouplerBalance(model, HARMONIC_BALANCE_HARMONICS)
+    if isinstance(model, FluidMountModel) and model.fixed:
+        balance = FixedDecouplerBalance(model, HARMONIC_BALANCE_HARMONICS)
+    else:
+        from hydromount.analysis.harmonic_balance_contact import ClearanceBalance
+
+        balance = ClearanceBalance(model, CLEARANCE_BALANCE_HARMONICS)
     rows, previous = [], None
     for freq in freq_hz:
         solution = balance.solve(float(freq), float(amplitude), initial=previous)
         previous = solution.coefficients
+        contact = getattr(solution, "contact_fraction", 1.0)  # the fixed decoupler is always closed
         rows.append(
             _stiffness_columns(
                 label,
@@ -102,9 +112,9 @@ def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
                 periods_to_steady_state=0,
                 periodic=True,
                 repeat_periods=1,
-                switches_per_period=0.0,
+                switches_per_period=getattr(solution, "switches_per_period", 0.0),
                 energy_balance_error=np.nan,
-                decoupler_open_fraction=0.0,
+                decoupler_open_fraction=1.0 - contact if not isinstance(balance, FixedDecouplerBalance) else 0.0,
                 largest_floquet_multiplier=np.nan,
                 stable=pd.NA,
                 steady_state_method="harmonic_balance",
