@@ -58,7 +58,9 @@ DEFAULT_HARMONICS = 60
 DEFAULT_EPSILON = 1.0
 SMOOTHING_STEP = 0.5
 """Decades of the smoothing per stage of the start (halved on failure)."""
-SMOOTHING_FLOOR = 1e-4
+SMOOTHING_TRY = 1e-3
+"""DLFT is tried from every smoothed stage at or below this."""
+SMOOTHING_FLOOR = 1e-10
 LSTSQ_RCOND = 1e-10
 NONMONOTONE_MEMORY = 1
 
@@ -80,6 +82,10 @@ class ContactHarmonicSolution:
     """Largest excursion of the plate's series beyond a stop, over the gap length (on 8x the samples)."""
     switches_per_period: float
     """Changes of the active set (free <-> at a stop) over the samples of one period."""
+    smoothing: float = 0.0
+    """0: the exact DLFT contact. Else DLFT's Newton did not settle (its active set cycling at a sample
+    that grazes a stop) and this is the smoothed balance with the least smoothing mu reached (relative
+    to the plate equation's scale); ``residual`` is then the exact DLFT residual of that solution."""
 
     @property
     def open_fraction(self) -> float:
@@ -328,24 +334,22 @@ class ClearanceBalance:
               max_iterations: int = 40) -> ContactHarmonicSolution:  # fmt: skip
         """The periodic steady state at (f, X p-p), from ``initial`` coefficients (a neighbour's) or rest.
 
-        From rest, or when Newton from the neighbour stalls (a local minimum of the residual with too
-        little contact), the start is a predictor: the balance with springs at the stops (stiffness
-        PREDICTOR_PENALTIES times the chamber's), each from the last, then DLFT from there."""
+        From rest, or when Newton from the neighbour stalls (it can: a local minimum of the residual
+        with too little contact), the contact law is first smoothed and the smoothing lowered
+        (:meth:`_homotopy`), DLFT trying from each stage below ``SMOOTHING_TRY``."""
         sys = self.system
         omega = 2 * np.pi * freq_hz
         amplitude = 0.5 * amplitude_pp_m
         start = sys.start(self.width) if initial is None else _resize(np.asarray(initial, dtype=float), self.width)
-        iterations = 0
+        iterations, smoothing = 0, 0.0
         found = None
         if initial is not None:
             found = self._newton(start, omega, amplitude, tolerance, max_iterations)
             iterations += found[3] if found[0] is not None else max_iterations
             found = found if found[0] is not None else None
         if found is None:
-            c, used = self._smoothed_start(start, omega, amplitude, max_iterations)
+            found, used, smoothing = self._homotopy(start, omega, amplitude, tolerance, max_iterations)
             iterations += used
-            found = self._newton(c, omega, amplitude, tolerance, max_iterations)
-            iterations += found[3]
             if found[0] is None:
                 raise RuntimeError(
                     f"clearance harmonic balance did not converge at {freq_hz:g} Hz, "
@@ -368,31 +372,55 @@ class ClearanceBalance:
             contact_fraction=float(np.mean(upper | lower)),
             max_penetration=self.penetration(c),
             switches_per_period=float(np.count_nonzero(np.diff(mode, append=mode[:1]))),
+            smoothing=smoothing,
         )
 
-    def _smoothed_start(self, c, omega, amplitude, max_iterations):
-        """A start for DLFT: the balance with the contact law smoothed (``_smoothing`` mu > 0, in units
-        of the plate equation's scale), mu lowered from 1 to ``SMOOTHING_FLOOR`` on a log scale, each
-        stage from the last; a stage that fails is retried with half the step."""
-        iterations, log_mu, step = 0, 0.0, SMOOTHING_STEP
-        floor = np.log10(SMOOTHING_FLOOR)
-        try:
-            while True:
-                self._smoothing = 10.0**log_mu
+    def _homotopy(self, c, omega, amplitude, tolerance, max_iterations):
+        """The balance with the contact law smoothed (``_smoothing`` mu > 0, in units of the plate
+        equation's scale), mu lowered from 1 on a log scale, each stage from the last (a stage that
+        fails is retried with half the step); from each stage at or below ``SMOOTHING_TRY`` the exact
+        DLFT is tried, and the first that converges is the answer. Returns (Newton's result,
+        iterations)."""
+        iterations, log_mu, step, previous = 0, 0.0, SMOOTHING_STEP, 0.0
+        found, smoothed = None, None
+        while log_mu >= np.log10(SMOOTHING_FLOOR):
+            self._smoothing = 10.0**log_mu
+            try:
                 result = self._newton(c, omega, amplitude, 1e-7, max_iterations)
-                iterations += result[3]
-                if result[0] is not None:
-                    c = result[0]
-                    if log_mu <= floor:
-                        return c, iterations
-                    previous, log_mu = log_mu, max(log_mu - step, floor)
-                elif log_mu == 0.0 or step < SMOOTHING_STEP / 16:
-                    return c, iterations  # the best there is; DLFT may still converge from it
-                else:
-                    step *= 0.5
-                    log_mu = previous - step
-        finally:
-            self._smoothing = 0.0
+            finally:
+                self._smoothing = 0.0
+            iterations += result[3]
+            if result[0] is not None:
+                c = result[0]
+                smoothed = (c, 10.0**log_mu)
+                if log_mu <= np.log10(SMOOTHING_TRY):
+                    found = self._newton(c, omega, amplitude, tolerance, max_iterations // 2)
+                    iterations += found[3]
+                    if found[0] is not None:
+                        return found, iterations, 0.0
+                previous, log_mu = log_mu, log_mu - step
+            elif log_mu == 0.0 or step < SMOOTHING_STEP / 16:
+                break
+            else:
+                step *= 0.5
+                log_mu = previous - step
+        if found is None:
+            found = self._newton(c, omega, amplitude, tolerance, max_iterations)
+            iterations += found[3]
+            if found[0] is not None:
+                return found, iterations, 0.0
+        if smoothed is not None and smoothed[1] <= SMOOTHING_TRY:
+            # DLFT's active set cycles (a sample grazing a stop): the least smoothed balance it is
+            c, mu = smoothed
+            self._smoothing = mu
+            try:
+                _, _, state = self._residual(c, omega, amplitude)
+            finally:
+                self._smoothing = 0.0
+            residual = self._residual(c, omega, amplitude)[0]
+            eq_scale = np.repeat(self.system.equation_scale(amplitude, omega), self.width).reshape(self.n, -1)
+            return (c, state, float(np.abs(residual / eq_scale).max()), 0, c), iterations, mu
+        return found, iterations, 0.0
 
     def _newton(self, c, omega, amplitude, tolerance, max_iterations):
         """Damped semismooth Newton (least-squares steps, backtracking on the residual's 2-norm).

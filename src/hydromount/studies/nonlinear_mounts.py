@@ -117,7 +117,9 @@ def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
                 decoupler_open_fraction=1.0 - contact if not isinstance(balance, FixedDecouplerBalance) else 0.0,
                 largest_floquet_multiplier=np.nan,
                 stable=pd.NA,
-                steady_state_method="harmonic_balance",
+                steady_state_method="harmonic_balance_smoothed"
+                if getattr(solution, "smoothing", 0.0)
+                else "harmonic_balance",
             )
         )
     return rows

@@ -1,0 +1,169 @@
+"""Harmonic balance with the dynamic Lagrangian contact (DLFT) for the clearance models, against
+shooting on the compiled event-driven integrator (plastic impacts, exact stops). Accuracy only."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import PARAMS
+
+from hydromount.analysis import compiled as cc
+from hydromount.analysis.harmonic_balance_contact import ClearanceBalance
+from hydromount.analysis.shooting import CompiledRig
+from hydromount.params import load_mount
+from hydromount.studies.nonlinear_mounts import rig_model, stiffness_sweep
+
+FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
+APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+FLOW_LAW_FILE = PARAMS / "mount_D_approximate_flow_law.yaml"
+
+
+def _model(mount_file, amplitude_pp_m, **update):
+    spec = load_mount(mount_file)
+    if update:
+        spec = spec.model_copy(update=update)
+    return rig_model(spec, amplitude_pp_m)
+
+
+def _deviation(k, reference):
+    """(relative error of abs(K*), loss-angle error [deg])."""
+    return abs(abs(k) / abs(reference) - 1), abs(np.degrees(np.angle(k / reference)))
+
+
+GRID = [(a, f) for a in (0.5e-3, 2e-3) for f in (2.0, 8.0, 15.0, 30.0)]
+
+
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+@pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), GRID)
+def test_balance_gives_the_shooting_dynamic_stiffness(mount_file, amplitude_pp_m, freq_hz):
+    """40 harmonics, from rest: abs(K*) within 0.5 % and the loss angle within 0.5 deg of shooting (the
+    issue's bar); it does far better, within 0.1 % and 0.05 deg. The share of the period the plate
+    spends at a stop is shooting's (the sticking phases come out right)."""
+    model = _model(mount_file, amplitude_pp_m)
+    state = CompiledRig(model).steady_state(freq_hz, amplitude_pp_m)
+    solution = ClearanceBalance(model, 40).solve(freq_hz, amplitude_pp_m)
+    magnitude, angle = _deviation(solution.dynamic_stiffness, state.dynamic_stiffness)
+    assert magnitude < 5e-3 and angle < 0.5
+    assert magnitude < 1e-3 and angle < 0.05  # what it achieves, with margin
+    assert solution.smoothing == 0.0  # the exact contact law, not the smoothed start
+    assert solution.contact_fraction == pytest.approx(1.0 - state.open_fraction, abs=0.03)
+    assert 0.05 < solution.contact_fraction < 0.99  # the points do exercise the stops
+
+
+@pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), [(0.5e-3, 8.0), (2e-3, 15.0)])
+def test_flow_law_variant(amplitude_pp_m, freq_hz):
+    """The approximate model with the fluid R_i(q) law (a non-linear track damping) likewise."""
+    model = _model(FLOW_LAW_FILE, amplitude_pp_m)
+    reference = CompiledRig(model).steady_state(freq_hz, amplitude_pp_m).dynamic_stiffness
+    magnitude, angle = _deviation(
+        ClearanceBalance(model, 40).solve(freq_hz, amplitude_pp_m).dynamic_stiffness, reference
+    )
+    assert magnitude < 1e-3 and angle < 0.05
+
+
+def test_the_plate_follows_the_event_driven_orbit():
+    """The plate's gap coordinate over the period, the balance's series against shooting's samples
+    (2 mm, 15 Hz: a flight each way, the rest of the period pressed on a stop): they coincide, the
+    deviation shrinking with the harmonics, 0.7 % of the gap (rms) with 40 and 0.3 % with 80; what is
+    left is the series' ringing where the plate leaves a stop (up to 3 %)."""
+    amplitude, freq = 2e-3, 15.0
+    model = _model(FLUID_FILE, amplitude)
+    rig = CompiledRig(model)
+    state = rig.steady_state(freq, amplitude)
+    samples = 1024
+    *_, record, _ = rig.run(
+        np.concatenate([state.state, [0.0, 0.0]]), cc.MODE_CODES[state.mode], freq, 0.5 * amplitude, 1,
+        sample_t=np.arange(samples) / (samples * freq),
+    )  # fmt: skip
+    gap_event = record[:, 4] / model.spec.decoupler_area / model.gap_length
+    theta = 2 * np.pi * np.arange(samples) / samples
+    rms = []
+    for harmonics in (40, 80):
+        balance = ClearanceBalance(model, harmonics)
+        c = balance.solve(freq, amplitude).coefficients[balance.system.plate]
+        u = c[0] + sum(c[2 * k - 1] * np.cos(k * theta) + c[2 * k] * np.sin(k * theta) for k in range(1, harmonics + 1))
+        deviation = u / balance.system.stop - gap_event
+        rms.append(np.sqrt(np.mean(deviation**2)))
+        assert np.abs(deviation).max() < 0.06
+    assert rms[1] < 0.6 * rms[0] and rms[1] < 5e-3
+
+
+def test_balance_converges_in_the_number_of_harmonics():
+    """At 2 mm, 15 Hz (the plate at a stop 93 % of the period, two impacts) the error against shooting
+    (rtol 1e-10) falls steadily as harmonics are added, 10 -> 20 -> 40 -> 80."""
+    model = _model(FLUID_FILE, 2e-3)
+    exact = CompiledRig(model, rtol=1e-10).steady_state(15.0, 2e-3).dynamic_stiffness
+    errors = [abs(ClearanceBalance(model, h).solve(15.0, 2e-3).dynamic_stiffness / exact - 1) for h in (10, 20, 40, 80)]
+    assert all(later < earlier for earlier, later in zip(errors, errors[1:], strict=False))
+    assert errors[0] > 1e-2 and errors[3] < 3e-4
+
+
+def test_epsilon_does_not_change_the_answer():
+    """DLFT's coefficient only steers Newton: over two decades of it K* changes by far less than the
+    truncation error (and converges to the same value as harmonics are added)."""
+    amplitude, freq = 0.5e-3, 15.0
+    model = _model(APPROXIMATE_FILE, amplitude)
+    exact = CompiledRig(model, rtol=1e-10).steady_state(freq, amplitude).dynamic_stiffness
+    for harmonics in (20, 40):
+        k = [
+            ClearanceBalance(model, harmonics, epsilon).solve(freq, amplitude).dynamic_stiffness
+            for epsilon in (0.1, 1.0, 10.0)
+        ]
+        spread = max(abs(a / b - 1) for a in k for b in k)
+        truncation = abs(k[1] / exact - 1)
+        assert spread < 0.5 * truncation + 1e-5
+
+
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+@pytest.mark.parametrize("freq_hz", [3.0, 20.0, 45.0])
+def test_a_plate_that_never_reaches_a_stop_is_the_linear_free_plate(mount_file, freq_hz):
+    """At 0.1 mm p-p, with laminar resistances, the plate stays inside its gap: the balance (with the
+    DLFT law active) is the linear model with a free decoupler, solved here in closed form."""
+    amplitude = 1e-4
+    laminar = {"track_turbulent_resistance": 0.0, "decoupler_turbulent_resistance": 0.0}
+    fluid = load_mount(FLUID_FILE).model_copy(update=laminar)
+    s = 2j * np.pi * freq_hz
+    if mount_file == FLUID_FILE:
+        model = rig_model(fluid, amplitude)
+        # unknowns P_1, P_2, Q_i, Q_d for X = 1
+        a = np.array(
+            [
+                [s * fluid.top_compliance, 0, 1, 1],
+                [0, s * fluid.bottom_compliance, -1, -1],
+                [-1, 1, s * fluid.track_inertance + fluid.track_resistance, 0],
+                [-1, 1, 0, s * fluid.decoupler_inertance + fluid.decoupler_resistance],
+            ]
+        )
+        p1 = np.linalg.solve(a, [s * fluid.piston_area, 0, 0, 0])[0]
+        linear = fluid.k_r + s * fluid.b_r + fluid.piston_area * p1
+    else:
+        spec = load_mount(mount_file)
+        model = rig_model(spec.model_copy(update={"fluid": fluid}), amplitude)
+        p = model.p
+        # unknowns X_ie, X_de for X = 1; F_1 = k_1 (1 - X_ie - X_de), F_2 = k_2 (X_ie + X_de)
+        a = np.array(
+            [
+                [p.m_ie * s**2 + p.b_ie * s, -p.b_de * s],
+                [p.m_de * s**2 + p.k_1 + p.k_2, p.m_de * s**2 + p.b_de * s + p.k_1 + p.k_2],
+            ]
+        )
+        x_ie, x_de = np.linalg.solve(a, [0, p.k_1])
+        linear = p.k_r + s * p.b_r + p.k_1 * (1 - x_ie - x_de)
+    solution = ClearanceBalance(model, 10).solve(freq_hz, amplitude)
+    assert solution.contact_fraction == 0.0 and solution.max_penetration == 0.0
+    assert abs(solution.dynamic_stiffness / linear - 1) < 1e-7
+
+
+def test_sweep_solver_harmonic_balance_covers_the_clearance_models():
+    """stiffness_sweep(..., solver="harmonic_balance") on the free decoupler: continuation in
+    frequency, each point within the bar of shooting's sweep."""
+    spec = load_mount(FLUID_FILE)
+    freq = [10.0, 11.0, 12.0]
+    balance = stiffness_sweep(spec, freq, [1e-3], "fluid", "harmonic_balance")
+    shooting = stiffness_sweep(spec, freq, [1e-3], "fluid", "shooting")
+    k_b = balance["re_N_per_m"] + 1j * balance["im_N_per_m"]
+    k_s = shooting["re_N_per_m"] + 1j * shooting["im_N_per_m"]
+    assert (np.abs(np.abs(k_b) / np.abs(k_s) - 1) < 5e-3).all()
+    assert (np.abs(np.degrees(np.angle(k_b / k_s))) < 0.5).all()
+    assert set(balance["steady_state_method"]) == {"harmonic_balance"}
+    assert (balance["decoupler_open_fraction"] < 1.0).all()
