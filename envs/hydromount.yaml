@@ -17,3 +17,4 @@ dependencies:
   - pyyaml=6.0.4
   - snakemake=9.27.1
   - snakemake-executor-plugin-slurm=2.8.0
+  - threadpoolctl=3.6.0

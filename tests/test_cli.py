@@ -399,5 +399,6 @@ def test_bench_prints_ratios_and_deviations_on_a_small_grid(tmp_path, capsys):
     grid = table[table["benchmark"] == "grid"]
     assert set(grid["solver"]) == {"shooting", "reference", "harmonic_balance"}
     assert set(grid["model"]) == {"fluid", "approximate", "fluid_fixed"}
+    assert len(grid) == 9  # shooting, harmonic balance and the reference for each model
     assert (grid["max_rel_magnitude_difference"] < 5e-3).all()
     assert set(table.loc[table["benchmark"] == "scaling", "points"]) == {50, 200, 800}

@@ -214,3 +214,18 @@ def test_a_plate_released_at_a_stop_that_falls_back_is_caught():
     assert cc.MODE_NAMES[mode] == mode_ref
     assert switches == len(trajectory.switches)
     assert np.abs((z[:5] - y_ref[:5]) / scale[:5]).max() < 1e-4
+
+
+def test_the_balances_limit_blas_to_one_thread():
+    """The limit reaches the BLAS numpy and scipy actually load (scipy-openblas), and is lifted after."""
+    from threadpoolctl import threadpool_info
+
+    from hydromount.analysis.blas_threads import one_blas_thread
+
+    def blas_threads():
+        return [pool["num_threads"] for pool in threadpool_info() if pool["user_api"] == "blas"]
+
+    assert blas_threads(), "no BLAS found by threadpoolctl"
+    before = blas_threads()
+    assert set(one_blas_thread(blas_threads)()) == {1}
+    assert blas_threads() == before

@@ -167,3 +167,72 @@ def test_sweep_solver_harmonic_balance_covers_the_clearance_models():
     assert (np.abs(np.degrees(np.angle(k_b / k_s))) < 0.5).all()
     assert set(balance["steady_state_method"]) == {"harmonic_balance"}
     assert (balance["decoupler_open_fraction"] < 1.0).all()
+
+
+def test_the_integrator_tells_the_balance_s_unstable_branch():
+    """Continued in frequency at 1 mm p-p, the balance stays on a period-1 branch that is unstable
+    from 3 to 6 Hz. Shooting from the balance's state gives that orbit's multipliers (the largest
+    1.78 at 3 Hz, as A20 found for the orbit shooting rejects there), and a perturbation of the orbit,
+    integrated period by period, grows by that multiplier. At 6 Hz a rig settles on another, stable
+    orbit 1.4 % stiffer; at 8 Hz the branch is stable and is shooting's orbit."""
+    from hydromount.analysis.balance_stability import balance_stability
+
+    amplitude = 1e-3
+    spec = load_mount(FLUID_FILE)
+    balance = stiffness_sweep(spec, [3.0, 6.0, 8.0], [amplitude], "fluid", "harmonic_balance").set_index("freq_hz")
+    shooting = stiffness_sweep(spec, [6.0, 8.0], [amplitude], "fluid", "shooting").set_index("freq_hz")
+    assert list(balance["stable"]) == [False, False, True]
+    assert balance.loc[3.0, "largest_floquet_multiplier"] == pytest.approx(1.78, abs=0.02)
+    assert balance.loc[6.0, "largest_floquet_multiplier"] > 1.05
+    assert shooting.loc[6.0, "stable"] and shooting.loc[6.0, "steady_state_method"] == "shooting"
+    assert shooting.loc[6.0, "magnitude_N_per_m"] / balance.loc[6.0, "magnitude_N_per_m"] - 1 > 0.01
+    assert balance.loc[8.0, "largest_floquet_multiplier"] == pytest.approx(
+        shooting.loc[8.0, "largest_floquet_multiplier"], rel=1e-3
+    )
+    assert abs(balance.loc[8.0, "magnitude_N_per_m"] / shooting.loc[8.0, "magnitude_N_per_m"] - 1) < 1e-3
+
+    # the integrator confirms the growth: perturb the 3 Hz orbit and watch it leave
+    model = _model(FLUID_FILE, amplitude)
+    solver = ClearanceBalance(model, 40)
+    solution = solver.solve(3.0, amplitude)
+    stability = balance_stability(model, solver, solution)
+    assert stability is not None and stability.section_periods == 0.0
+    rig = CompiledRig(model)
+    orbit = rig.orbit_from(*_orbit_start(model, solver, solution), 3.0, amplitude)
+    scale = model.state_scale(0.5 * amplitude)[:5]
+    on_orbit = np.concatenate([orbit.state, [0.0, 0.0]])
+    state, mode = on_orbit.copy(), cc.MODE_CODES[orbit.mode]
+    state[0] += 1e-4 * scale[0]
+    deviation = []
+    for k in range(6):
+        state, mode, *_ = rig.run(state, mode, 3.0, 0.5 * amplitude, 1, k)
+        deviation.append(np.abs((state[:5] - on_orbit[:5]) / scale).max())
+    growth = (deviation[-1] / deviation[1]) ** (1 / 4)
+    assert growth == pytest.approx(stability.largest_multiplier, rel=0.05)
+
+
+def _orbit_start(model, solver, solution):
+    from hydromount.analysis.balance_stability import rig_state
+
+    return rig_state(model, solution.coefficients, solution.freq_hz, 0.0, solver.contact_at(solution, 0.0))
+
+
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+@pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), [(0.5e-3, 20.0), (2e-3, 5.0), (3e-3, 40.0)])
+def test_three_methods_agree_on_the_clearance_models(mount_file, amplitude_pp_m, freq_hz):
+    """Reference (scipy Radau, waiting), shooting and the DLFT balance, each from rest, at points of
+    tests/test_fast_solvers.py's grid: abs(K*) within 0.5 % and the loss angle within 0.5 deg of the
+    reference; the balance's orbit is stable there, by the integrator's multipliers."""
+    from hydromount.analysis.balance_stability import balance_stability
+    from hydromount.analysis.rig import run_rig
+
+    model = _model(mount_file, amplitude_pp_m)
+    reference = run_rig(model, freq_hz, amplitude_pp_m).dynamic_stiffness
+    shooting = CompiledRig(model).steady_state(freq_hz, amplitude_pp_m).dynamic_stiffness
+    solver = ClearanceBalance(model, 40)
+    solution = solver.solve(freq_hz, amplitude_pp_m)
+    for k in (shooting, solution.dynamic_stiffness):
+        magnitude, angle = _deviation(k, reference)
+        assert magnitude < 5e-3 and angle < 0.5
+    stability = balance_stability(model, solver, solution)
+    assert stability is not None and stability.stable

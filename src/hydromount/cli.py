@@ -521,8 +521,8 @@ def cmd_bench(args) -> None:
         mounts = {kind: Path(config["mounts"][kind]) for kind in ("fluid", "approximate")}
         fluid = load_mount(mounts["fluid"])
         cases = {
-            "fluid": (fluid, ("shooting", "reference")),
-            "approximate": (load_mount(mounts["approximate"]), ("shooting", "reference")),
+            "fluid": (fluid, ("shooting", "harmonic_balance", "reference")),
+            "approximate": (load_mount(mounts["approximate"]), ("shooting", "harmonic_balance", "reference")),
             "fluid_fixed": (
                 fluid.model_copy(update={"decoupler": "fixed"}),
                 ("shooting", "harmonic_balance", "reference"),
@@ -714,7 +714,8 @@ def build_parser() -> argparse.ArgumentParser:
         choices=("shooting", "reference", "harmonic_balance"),
         default="shooting",
         help="fluid/approximate mounts: Newton shooting on the compiled integrator (default), the scipy "
-        "reference that waits for the transient to decay, or harmonic balance (fixed decoupler only)",
+        "reference that waits for the transient to decay, or harmonic balance (smooth with a fixed "
+        "decoupler, with a dynamic Lagrangian contact at the stops otherwise)",
     )
     csv_output(p)
     p.set_defaults(run=cmd_stiffness)

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hydromount.analysis.blas_threads import one_blas_thread
 from hydromount.mounts.fluid import FluidMountModel
 
 
@@ -112,6 +113,7 @@ class FixedDecouplerBalance:
         pressure = s.piston_area * amplitude / s.top_compliance
         return np.array([pressure, pressure, s.piston_area * amplitude * omega])
 
+    @one_blas_thread
     def solve(self, freq_hz: float, amplitude_pp_m: float, initial=None, tolerance=1e-10, max_iterations=30):
         omega = 2 * np.pi * freq_hz
         amplitude = 0.5 * amplitude_pp_m

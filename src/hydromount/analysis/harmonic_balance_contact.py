@@ -37,9 +37,9 @@ with that direction cut off, so it stays where the start (mid-gap) put it.
 
 Impacts. The event-driven models make the plate's impact plastic (the decoupler flow stops, its
 kinetic energy is lost). A band-limited series cannot jump; the balance has no impact law, only the
-non-penetration and zero velocity in contact. The kinetic energy involved (I_d q_d^2 / 2) is of the
-order of 1e-4 of the work per cycle for mount D, so the two descriptions give the same orbit to well
-within the truncation error (measured: paper_notes.md, A21).
+non-penetration and zero velocity in contact. The energy the event-driven impacts take is 6e-5 to 4e-3
+of the work per cycle for mount D (measured at four points, paper_notes.md, A20), and the two
+descriptions give the same K* to within the truncation error (tested).
 """
 
 from __future__ import annotations
@@ -49,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from hydromount.analysis.blas_threads import one_blas_thread
 from hydromount.analysis.harmonic_balance import _basis
 from hydromount.analysis.shooting import _stage_integral
 from hydromount.mounts.approximate import ApproximateMountModel
@@ -330,6 +331,7 @@ class ClearanceBalance:
 
     # -- Newton --------------------------------------------------------------------------------------
 
+    @one_blas_thread
     def solve(self, freq_hz: float, amplitude_pp_m: float, initial=None, tolerance: float = 1e-8,
               max_iterations: int = 40) -> ContactHarmonicSolution:  # fmt: skip
         """The periodic steady state at (f, X p-p), from ``initial`` coefficients (a neighbour's) or rest.
@@ -458,6 +460,15 @@ class ClearanceBalance:
             norm = float(np.abs(residual / eq_scale).max())
             iterations += 1
         return c, state, norm, iterations, c
+
+    def contact_at(self, solution: ContactHarmonicSolution, section_periods: float) -> str:
+        """DLFT's active set at the sample nearest ``section_periods`` of the period: "free",
+        "upper" or "lower" (the exact contact law, whatever smoothing the solution came from)."""
+        omega, amplitude = 2 * np.pi * solution.freq_hz, 0.5 * solution.amplitude_pp_m
+        _, state = self._time_residual(_resize(solution.coefficients, self.width), omega, amplitude)
+        upper, lower = state[5], state[6]
+        i = int(round(section_periods * self.samples)) % self.samples
+        return "upper" if upper[i] else "lower" if lower[i] else "free"
 
     def penetration(self, c) -> float:
         """Largest excursion of the plate's series beyond either stop, over the gap, on a fine grid."""

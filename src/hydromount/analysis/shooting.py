@@ -247,6 +247,31 @@ class CompiledRig:
         state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
         return replace(state, method="waiting", rejected_multiplier=rejected)
 
+    def orbit_from(self, y, mode_name: str, freq_hz: float, amplitude_pp_m: float, section_periods: float = 0.0,
+                   tolerance: float | None = None, max_iterations: int = 10) -> SteadyState | None:  # fmt: skip
+        """Newton on the period map from the mount state ``y`` (7) in ``mode_name`` at the section
+        ``section_periods`` of the period, and nothing else: no warm-up, no fallback, no rejection of
+        an unstable orbit. The orbit with its Floquet multipliers (from the monodromy at the orbit
+        itself), or None if Newton does not converge. For a state from another method (a harmonic
+        balance), to decide that orbit's stability (:mod:`hydromount.analysis.balance_stability`)."""
+        amplitude = 0.5 * amplitude_pp_m
+        scale = self.model.state_scale(amplitude)[: cc.N_PERIODIC]
+        tolerance = 30 * self.rtol if tolerance is None else tolerance
+        self.periods_integrated = 0
+        self._previous_jacobian = None  # the multipliers must be this orbit's, not a neighbour's
+        z = np.concatenate([np.asarray(y, dtype=float)[: cc.N_MOUNT], [0.0, 0.0]])
+        z[5:] = 0.0
+        mode = cc.MODE_CODES[mode_name]
+        try:
+            found = self._newton(z, mode, freq_hz, amplitude, 1, scale, tolerance, max_iterations, section_periods)
+        except OutOfGapError:
+            found = None
+        self._previous_jacobian = None
+        if found is None:
+            return None
+        z0, multipliers, iterations, last = found
+        return self._record(z0, mode, freq_hz, amplitude_pp_m, 1, multipliers, iterations, True, last)
+
     def _newton(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase=0.0):
         unknowns = self._unknowns(mode)
         z = z.copy()

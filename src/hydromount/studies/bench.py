@@ -4,10 +4,10 @@ Three measurements, each a ratio between methods measured in the same process (o
 on the same machine, so that a shared, noisy machine changes both sides alike:
 
 1. the Fig. 8 grid (fluid and approximate model, the config's amplitudes and frequencies), swept with
-   the reference (scipy Radau, waiting for periodicity) and with each fast path: seconds per point,
-   the ratio to the reference, and the largest deviation from it in |K*| and loss angle; and the
-   same grid for the fluid model with its decoupler fixed, the smooth model where harmonic balance
-   applies too;
+   the reference (scipy Radau, waiting for periodicity) and with each fast path (shooting, harmonic
+   balance with the DLFT contact): seconds per point, the ratio to the reference, and the largest
+   deviation from it in |K*| and loss angle; and the same grid for the fluid model with its
+   decoupler fixed, the smooth model, where the balance needs no contact;
 2. the cost of the fastest path for 50, 200 and 800 points (it should grow linearly);
 3. the whole pipeline, `snakemake --forceall`, in a copy of the repository with the fast and with the
    reference solvers (config ``solvers``).
@@ -55,6 +55,9 @@ def grid_benchmark(
         reference = tables["reference"]
         for solver in solvers:
             found = tables[solver]
+            # a balance also finds unstable orbits (marked so by the integrator's multipliers, A20)
+            unstable = found["stable"].astype("boolean").eq(False).fillna(False)
+            stable = found[~unstable]
             rows.append(
                 {
                     "model": label,
@@ -68,6 +71,10 @@ def grid_benchmark(
                     ),
                     "max_loss_angle_difference_deg": float(
                         (found["loss_angle_deg"] - reference["loss_angle_deg"]).abs().max()
+                    ),
+                    "unstable_points": int(unstable.sum()),
+                    "max_rel_magnitude_difference_stable": float(
+                        (stable["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs().max()
                     ),
                 }
             )

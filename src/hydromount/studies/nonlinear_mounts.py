@@ -57,7 +57,7 @@ every cycle, K* (magnitude and phase together) is within 0.15 % of shooting with
 and 0.012 % with 80 (tests/test_fast_solvers.py)."""
 CLEARANCE_BALANCE_HARMONICS = 40
 """Harmonics of the clearance models' balance in a sweep (DLFT contact). Against shooting at 2-30 Hz,
-0.5 and 2 mm: within 0.07 % in abs(K*) and 0.03 deg with 40 (paper_notes.md, A21;
+0.5 and 2 mm: within 0.07 % in abs(K*) and 0.03 deg with 40 (paper_notes.md, A20;
 tests/test_harmonic_balance_contact.py)."""
 
 
@@ -90,7 +90,9 @@ def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "s
 
 
 def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
+    from hydromount.analysis.balance_stability import balance_stability
     from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
+    from hydromount.analysis.shooting import CompiledRig
 
     if isinstance(model, FluidMountModel) and model.fixed:
         balance = FixedDecouplerBalance(model, HARMONIC_BALANCE_HARMONICS)
@@ -98,11 +100,14 @@ def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
         from hydromount.analysis.harmonic_balance_contact import ClearanceBalance
 
         balance = ClearanceBalance(model, CLEARANCE_BALANCE_HARMONICS)
+    rig = CompiledRig(model)
     rows, previous = [], None
     for freq in freq_hz:
         solution = balance.solve(float(freq), float(amplitude), initial=previous)
         previous = solution.coefficients
         contact = getattr(solution, "contact_fraction", 1.0)  # the fixed decoupler is always closed
+        # Stability by the time integrator: Newton shooting from the balance's state (A20).
+        stability = balance_stability(model, balance, solution, rig)
         rows.append(
             _stiffness_columns(
                 label,
@@ -115,8 +120,8 @@ def _balance_sweep(model, freq_hz, amplitude, label: str) -> list[dict]:
                 switches_per_period=getattr(solution, "switches_per_period", 0.0),
                 energy_balance_error=np.nan,
                 decoupler_open_fraction=1.0 - contact if not isinstance(balance, FixedDecouplerBalance) else 0.0,
-                largest_floquet_multiplier=np.nan,
-                stable=pd.NA,
+                largest_floquet_multiplier=stability.largest_multiplier if stability else np.nan,
+                stable=stability.stable if stability else pd.NA,
                 steady_state_method="harmonic_balance_smoothed"
                 if getattr(solution, "smoothing", 0.0)
                 else "harmonic_balance",
