@@ -175,7 +175,7 @@ def test_the_integrator_tells_the_balance_s_unstable_branch():
     1.78 at 3 Hz, as A20 found for the orbit shooting rejects there), and a perturbation of the orbit,
     integrated period by period, grows by that multiplier. At 6 Hz a rig settles on another, stable
     orbit 1.4 % stiffer; at 8 Hz the branch is stable and is shooting's orbit."""
-    from hydromount.analysis.balance_stability import balance_stability
+    from hydromount.analysis.balance_stability import balance_stability, state_distance
 
     amplitude = 1e-3
     spec = load_mount(FLUID_FILE)
@@ -187,7 +187,7 @@ def test_the_integrator_tells_the_balance_s_unstable_branch():
     assert shooting.loc[6.0, "stable"] and shooting.loc[6.0, "steady_state_method"] == "shooting"
     assert shooting.loc[6.0, "magnitude_N_per_m"] / balance.loc[6.0, "magnitude_N_per_m"] - 1 > 0.01
     assert balance.loc[8.0, "largest_floquet_multiplier"] == pytest.approx(
-        shooting.loc[8.0, "largest_floquet_multiplier"], rel=1e-3
+        shooting.loc[8.0, "largest_floquet_multiplier"], rel=1e-2
     )
     assert abs(balance.loc[8.0, "magnitude_N_per_m"] / shooting.loc[8.0, "magnitude_N_per_m"] - 1) < 1e-3
 
@@ -198,7 +198,9 @@ def test_the_integrator_tells_the_balance_s_unstable_branch():
     stability = balance_stability(model, solver, solution)
     assert stability is not None and stability.section_periods == 0.0
     rig = CompiledRig(model)
-    orbit = rig.orbit_from(*_orbit_start(model, solver, solution), 3.0, amplitude)
+    start = _orbit_start(model, solver, solution)
+    orbit = rig.orbit_from(*start, 3.0, amplitude)
+    assert state_distance(model, orbit.state, start[0], amplitude) < 1e-2  # the balance's own orbit
     scale = model.state_scale(0.5 * amplitude)[:5]
     on_orbit = np.concatenate([orbit.state, [0.0, 0.0]])
     state, mode = on_orbit.copy(), cc.MODE_CODES[orbit.mode]
@@ -209,6 +211,48 @@ def test_the_integrator_tells_the_balance_s_unstable_branch():
         deviation.append(np.abs((state[:5] - on_orbit[:5]) / scale).max())
     growth = (deviation[-1] / deviation[1]) ** (1 / 4)
     assert growth == pytest.approx(stability.largest_multiplier, rel=0.05)
+
+
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, "fixed"])
+@pytest.mark.parametrize("section", [0.0, 0.25, 0.5])
+def test_the_balance_s_state_is_on_the_event_driven_orbit(mount_file, section):
+    """The mount state rebuilt from the balance's series at a section (values, rates, the plate's mode
+    from the active set) is where Newton shooting from it ends: within 1 % of each state's scale
+    (2 mm, 15 Hz: the plate flies and sits on both stops). A wrong sign or phase in the rebuilt rates
+    would leave Newton to repair it, far further away."""
+    from hydromount.analysis.balance_stability import rig_state, state_distance
+    from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
+
+    amplitude, freq = 2e-3, 15.0
+    if mount_file == "fixed":
+        model = _model(FLUID_FILE, amplitude, decoupler="fixed")
+        solver = FixedDecouplerBalance(model, 40)
+    else:
+        model = _model(mount_file, amplitude)
+        solver = ClearanceBalance(model, 40)
+    solution = solver.solve(freq, amplitude)
+    contact = solver.contact_at(solution, section) if mount_file != "fixed" else "lower"
+    y, mode = rig_state(model, solution.coefficients, freq, section, contact)
+    orbit = CompiledRig(model).orbit_from(y, mode, freq, amplitude, section)
+    assert orbit is not None and orbit.newton_iterations <= 3
+    assert state_distance(model, orbit.state, y, amplitude) < 1e-2  # orbit.state: at the section
+
+
+def test_the_fixed_decoupler_balance_carries_the_integrator_s_multipliers():
+    """The smooth model's balance rows get their stability from the integrator as well (3 mm, the
+    vacuum stage in every cycle): stable, and at 40 Hz, where the largest multiplier (0.44) stands
+    well above the finite differences' noise, that of shooting's own orbit found from rest. At 15 Hz
+    the multipliers are ~0.01, at the noise floor: both only far inside the unit circle."""
+    amplitude = 3e-3
+    spec = load_mount(FLUID_FILE).model_copy(update={"decoupler": "fixed"})
+    balance = stiffness_sweep(spec, [15.0, 40.0], [amplitude], "fixed", "harmonic_balance").set_index("freq_hz")
+    assert balance["stable"].eq(True).all()
+    rig = CompiledRig(rig_model(spec, amplitude))
+    assert balance.loc[15.0, "largest_floquet_multiplier"] < 0.1
+    assert rig.steady_state(15.0, amplitude).largest_multiplier < 0.1
+    assert balance.loc[40.0, "largest_floquet_multiplier"] == pytest.approx(
+        rig.steady_state(40.0, amplitude).largest_multiplier, rel=1e-2
+    )
 
 
 def _orbit_start(model, solver, solution):

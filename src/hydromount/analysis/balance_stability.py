@@ -25,10 +25,16 @@ from hydromount.analysis.shooting import CompiledRig, SteadyState
 from hydromount.mounts.approximate import ApproximateMountModel
 from hydromount.mounts.fluid import FluidMountModel
 
-SAME_ORBIT = 2e-3
+SAME_ORBIT = 5e-3
 """Largest relative difference of K* (magnitude and phase together) between the balance and the
-shooting orbit for the two to be taken as one orbit: ten times the balance's truncation error with
-40 harmonics at the Fig. 8 points, far below the 1.4 % between coexisting orbits (A20)."""
+shooting orbit for the two to be taken as one orbit: the issue's accuracy bar, above the balance's
+truncation error with 40 harmonics (up to 1.6e-3 for the fixed decoupler at 3 mm, 15-20 Hz), below
+the 1.4 % between the coexisting orbits at 1 mm, 6 Hz (A20). Near a fold two branches' K* merge, so
+the states must agree too (``SAME_STATE``)."""
+SAME_STATE = 0.05
+"""Largest difference between the shooting orbit's state at the section and the balance's, in units
+of each state's scale (``model.state_scale``): Newton moves a balance's state by at most ~4e-3 of it
+(measured at 2 mm, 15 Hz, all three models), coexisting orbits differ by a fifth of the gap or more."""
 SECTIONS = (0.0, 0.25, 0.5)
 """Sections tried, in periods: a plate switching right at one makes Newton's mode there ambiguous."""
 
@@ -78,6 +84,13 @@ def rig_state(model, coefficients: np.ndarray, freq_hz: float, section_periods: 
     raise TypeError(f"no rig state for {type(model).__name__}")
 
 
+def state_distance(model, state, other, amplitude_pp_m: float) -> float:
+    """Largest difference of the mount states (the first five: the periodic ones) in units of each
+    state's scale at the amplitude."""
+    scale = model.state_scale(0.5 * amplitude_pp_m)[:5]
+    return float(np.abs((np.asarray(state)[:5] - np.asarray(other)[:5]) / scale).max())
+
+
 def balance_stability(model, balance, solution, rig: CompiledRig | None = None) -> BalanceStability | None:
     """The Floquet multipliers of the event-driven orbit a ``solution`` of ``balance`` approximates,
     or None when shooting from none of the ``SECTIONS`` reaches an orbit within ``SAME_ORBIT`` of it.
@@ -94,7 +107,7 @@ def balance_stability(model, balance, solution, rig: CompiledRig | None = None) 
         if orbit is None:
             continue
         deviation = abs(orbit.dynamic_stiffness / k_balance - 1)
-        if deviation <= SAME_ORBIT:
+        if deviation <= SAME_ORBIT and state_distance(model, orbit.state, y, solution.amplitude_pp_m) <= SAME_STATE:
             return BalanceStability(
                 multipliers=orbit.floquet_multipliers,
                 largest_multiplier=orbit.largest_multiplier,

@@ -264,7 +264,7 @@ class CompiledRig:
         mode = cc.MODE_CODES[mode_name]
         try:
             found = self._newton(z, mode, freq_hz, amplitude, 1, scale, tolerance, max_iterations, section_periods)
-        except OutOfGapError:
+        except RuntimeError:  # out of the gap, chattering (SwitchingError), step underflow: no orbit here
             found = None
         self._previous_jacobian = None
         if found is None:

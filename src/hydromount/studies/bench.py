@@ -56,8 +56,9 @@ def grid_benchmark(
         for solver in solvers:
             found = tables[solver]
             # a balance also finds unstable orbits (marked so by the integrator's multipliers, A20)
-            unstable = found["stable"].astype("boolean").eq(False).fillna(False)
-            stable = found[~unstable]
+            verdict = found["stable"].astype("boolean")
+            unstable, undecided = verdict.eq(False).fillna(False), verdict.isna()
+            stable = found[verdict.eq(True).fillna(False)]
             rows.append(
                 {
                     "model": label,
@@ -73,6 +74,7 @@ def grid_benchmark(
                         (found["loss_angle_deg"] - reference["loss_angle_deg"]).abs().max()
                     ),
                     "unstable_points": int(unstable.sum()),
+                    "undecided_points": int(undecided.sum()),  # the reference's, shooting's waiting ones
                     "max_rel_magnitude_difference_stable": float(
                         (stable["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs().max()
                     ),

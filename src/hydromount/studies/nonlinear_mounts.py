@@ -57,7 +57,7 @@ every cycle, K* (magnitude and phase together) is within 0.15 % of shooting with
 and 0.012 % with 80 (tests/test_fast_solvers.py)."""
 CLEARANCE_BALANCE_HARMONICS = 40
 """Harmonics of the clearance models' balance in a sweep (DLFT contact). Against shooting at 2-30 Hz,
-0.5 and 2 mm: within 0.07 % in abs(K*) and 0.03 deg with 40 (paper_notes.md, A20;
+0.5 and 2 mm: within 0.1 % in abs(K*) and 0.05 deg with 40 (paper_notes.md, A20;
 tests/test_harmonic_balance_contact.py)."""
 
 
