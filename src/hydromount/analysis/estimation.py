@@ -15,9 +15,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
 PARAMETERS = ("k_r", "b_r", "k_1", "b_ie", "m_ie")
+MAX_EVALUATIONS = 1000
+"""Residual evaluations per starting point of the fit."""
 UNITS = {"k_r": "N/m", "b_r": "N*s/m", "k_1": "N/m", "b_ie": "N*s/m", "m_ie": "kg"}
 
 
@@ -26,6 +27,25 @@ def quasi_linear_stiffness(freq_hz, k_r, b_r, k_1, b_ie, m_ie) -> np.ndarray:
     omega = 2 * np.pi * np.asarray(freq_hz, dtype=float)
     track = 1j * omega * b_ie - omega**2 * m_ie
     return k_r + 1j * omega * b_r + k_1 * track / (k_1 + track)
+
+
+def quasi_linear_log_derivatives(freq_hz, k_r, b_r, k_1, b_ie, m_ie) -> np.ndarray:
+    """dK*/d(ln p) [N/m] for p = (k_r, b_r, k_1, b_ie, m_ie), one column each (rows: frequencies).
+
+    With T = i w b_ie - w^2 m_ie: dK*/dk_1 = T^2 / (k_1 + T)^2 and dK*/dT = k_1^2 / (k_1 + T)^2."""
+    omega = 2 * np.pi * np.asarray(freq_hz, dtype=float)
+    track = 1j * omega * b_ie - omega**2 * m_ie
+    through_track = k_1**2 / (k_1 + track) ** 2
+    return np.stack(
+        [
+            np.full(omega.shape, k_r, dtype=complex),
+            1j * omega * b_r,
+            k_1 * track**2 / (k_1 + track) ** 2,
+            through_track * 1j * omega * b_ie,
+            through_track * (-(omega**2)) * m_ie,
+        ],
+        axis=-1,
+    )
 
 
 @dataclass(frozen=True)
@@ -38,6 +58,11 @@ class QuasiLinearFit:
     b_ie: float
     m_ie: float
     rms_relative_misfit: float
+    identifiability: float = float("nan")
+    """Smallest over largest singular value of the weighted Jacobian in log parameters at the fit
+    [-]: near 0 when some combination of the parameters is not fixed by the data (a flat valley of
+    the misfit, where the values found are one point of it). 0.03-0.07 for Fig. 8's coupled
+    amplitudes, ~1e-7 at 0.3 mm, where the plate is free and the track barely moves."""
 
     def as_dict(self) -> dict[str, float]:
         return {name: getattr(self, name) for name in PARAMETERS}
@@ -45,6 +70,8 @@ class QuasiLinearFit:
 
 def fit_quasi_linear(freq_hz, stiffness_N_per_m) -> QuasiLinearFit:
     """Fit the five quasi-linear parameters to a complex dynamic stiffness spectrum."""
+    from scipy.optimize import least_squares  # here, not at the top: it costs 0.3 s to import
+
     freq_hz = np.asarray(freq_hz, dtype=float)
     measured = np.asarray(stiffness_N_per_m, dtype=complex)
     if len(freq_hz) < 5:
@@ -55,6 +82,11 @@ def fit_quasi_linear(freq_hz, stiffness_N_per_m) -> QuasiLinearFit:
         model = quasi_linear_stiffness(freq_hz, *np.exp(log_parameters))
         misfit = (model - measured) * weight
         return np.concatenate([misfit.real, misfit.imag])
+
+    def jacobian(log_parameters):
+        # Analytic: finite differences cost five residuals per step and the fits take thousands.
+        columns = weight[:, None] * quasi_linear_log_derivatives(freq_hz, *np.exp(log_parameters))
+        return np.concatenate([columns.real, columns.imag])
 
     # Starting points from the asymptotes: K*(0) = k_r, K*(inf) = k_r + k_1; the loss-angle peak
     # sits near the track resonance sqrt(k_1 / m_ie).
@@ -67,9 +99,14 @@ def fit_quasi_linear(freq_hz, stiffness_N_per_m) -> QuasiLinearFit:
     for zeta in (0.1, 0.3, 1.0):
         b_ie0 = 2 * zeta * np.sqrt(k_10 * m_ie0)
         start = np.log([k_r0, b_r0, k_10, b_ie0, m_ie0])
-        solution = least_squares(residual, start, method="lm", xtol=1e-12, ftol=1e-12, max_nfev=20000)
+        # A well-posed fit takes 10-50 evaluations; in a flat valley (see identifiability) Levenberg-
+        # Marquardt crawls along it for thousands while the misfit changes in its third digit.
+        solution = least_squares(
+            residual, start, jac=jacobian, method="lm", xtol=1e-12, ftol=1e-12, max_nfev=MAX_EVALUATIONS
+        )
         if best is None or solution.cost < best.cost:
             best = solution
     values = np.exp(best.x)
     rms = float(np.sqrt(2 * best.cost / len(freq_hz)))
-    return QuasiLinearFit(*values, rms_relative_misfit=rms)
+    singular = np.linalg.svd(jacobian(best.x), compute_uv=False)
+    return QuasiLinearFit(*values, rms_relative_misfit=rms, identifiability=float(singular[-1] / singular[0]))
