@@ -38,10 +38,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import quad
 
 from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
-from hydromount.mounts.fluid import _STAGE_BLEND_PA, vacuum_stage_weight
+from hydromount.mounts.fluid import _STAGE_BLEND_PA, stage_energy_integral, vacuum_stage_weight
 from hydromount.params import FluidMountSpec
 
 
@@ -176,7 +175,7 @@ class ApproximateMountModel(ClearanceModel):
         (the integral of F_1 dF_1 / k_1(F_1)), k_2 and the kinetic energy of m_ie and m_de (whose
         velocity is x_ie' + x_de', Eq. 8b)."""
         p = self.p
-        top, _ = quad(lambda f: f / self.top_stiffness(f), 0.0, y[4], limit=200, epsabs=0.0, epsrel=1e-12)
+        top = float(stage_energy_integral(y[4], 1.0 / p.k_1, p.vacuum_ratio, p.f1_vacuum, p.f1_blend))
         return (
             0.5 * p.k_r * x**2
             + top

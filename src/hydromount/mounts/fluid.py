@@ -24,7 +24,6 @@ sees a continuous right-hand side. R(q) = R_0 + R_1 |q| (laminar plus turbulent 
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import quad
 
 from hydromount.analysis.hybrid import FREE, LOWER, UPPER, ClearanceModel
 from hydromount.params import FluidMountSpec
@@ -36,6 +35,43 @@ def vacuum_stage_weight(value: float, threshold: float, blend: float) -> float:
     """0 above ``threshold``, 1 below, blended smoothly over about +-``blend`` (same units): how far
     the top chamber is in its vacuum stage. Shared by the fluid and the approximate model."""
     return 0.5 * (1.0 - np.tanh((value - threshold) / blend))
+
+
+def _log_cosh(u):
+    """ln cosh u, without overflow."""
+    u = np.abs(u)
+    return u + np.log1p(np.exp(-2.0 * u)) - np.log(2.0)
+
+
+def _log_cosh_integral(u):
+    """The integral of ln cosh s from 0 to u: for u >= 0, u^2/2 - u ln 2 + (Li2(-e^{-2u}) + pi^2/12)/2,
+    since d/du Li2(-e^{-2u}) = 2 ln(1 + e^{-2u}); odd in u. (scipy's spence(z) is Li2(1 - z).)"""
+    from scipy.special import spence
+
+    a = np.abs(u)
+    return np.sign(u) * (0.5 * a**2 - a * np.log(2.0) + 0.5 * (spence(1.0 + np.exp(-2.0 * a)) + np.pi**2 / 12))
+
+
+def stage_energy_integral(value, compliance: float, ratio: float, threshold: float, blend: float):
+    """The integral of s c(s) ds from 0 to ``value``, c(s) = compliance (1 + (ratio - 1) w(s)) with w
+    the stage weight of :func:`vacuum_stage_weight`: the energy stored in a two-stage chamber [J]
+    (the fluid model: s = p_1, c = C_1(p_1); the approximate model: s = F_1, c = 1 / k_1(F_1)).
+
+    In closed form, since w = (1 - tanh u) / 2 with u = (s - a) / b and, with L = ln cosh,
+    the integral of s tanh((s - a) / b) ds is a b L(u) + b^2 (u L(u) - int_0^u L) (by parts).
+    Vectorised over ``value``; tests/test_nonlinear_mounts.py holds it to quadrature."""
+    value = np.asarray(value, dtype=float)
+    quadratic = 0.5 * value**2
+    if ratio == 1.0 or not np.isfinite(threshold):
+        return compliance * quadratic
+
+    def tanh_antiderivative(s):
+        u = (s - threshold) / blend
+        log_cosh = _log_cosh(u)
+        return threshold * blend * log_cosh + blend**2 * (u * log_cosh - _log_cosh_integral(u))
+
+    tanh_part = tanh_antiderivative(value) - tanh_antiderivative(0.0)
+    return compliance * (quadratic + (ratio - 1.0) * (0.5 * quadratic - 0.5 * tanh_part))
 
 
 class FluidMountModel(ClearanceModel):
@@ -129,7 +165,8 @@ class FluidMountModel(ClearanceModel):
         chambers (top: the integral of p C_1(p) dp, which the vacuum stage makes non-quadratic) and the
         fluid columns' kinetic energy."""
         s = self.spec
-        top, _ = quad(lambda p: p * self.top_compliance(p), 0.0, y[0], limit=200, epsabs=0.0, epsrel=1e-12)
+        top = float(stage_energy_integral(y[0], s.top_compliance, s.vacuum_compliance_ratio, s.vacuum_pressure,
+                                          _STAGE_BLEND_PA))  # fmt: skip
         return (
             0.5 * s.k_r * x**2
             + top
