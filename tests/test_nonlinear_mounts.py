@@ -10,7 +10,7 @@ from hydromount.analysis.hybrid import STOPS, SwitchingError, simulate
 from hydromount.analysis.rig import run_rig
 from hydromount.mounts.approximate import effective_parameters
 from hydromount.mounts.fluid import FluidMountModel
-from hydromount.params import load_mount
+from hydromount.params import FluidMountSpec, load_mount
 
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
 APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
@@ -102,6 +102,35 @@ def test_dynamic_stiffness_is_converged(fluid, which):
         assert abs(default - tight) / abs(tight) < 1e-3
 
 
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+@pytest.mark.parametrize("vacuum_stage", [True, False])
+def test_stored_energy_in_closed_form_is_the_quadrature(mount_file, vacuum_stage):
+    """The two-stage chamber's energy (the dilogarithm closed form) equals adaptive quadrature of
+    s c(s) ds across the stage's knee and far on either side of it, with the stage and without."""
+    from scipy.integrate import quad
+
+    from hydromount.studies.nonlinear_mounts import rig_model
+
+    spec = load_mount(mount_file)
+    if not vacuum_stage:
+        no_stage = {"vacuum_compliance_ratio": 1.0}
+        if isinstance(spec, FluidMountSpec):
+            spec = spec.model_copy(update=no_stage)
+        else:
+            spec = spec.model_copy(update={"fluid": spec.fluid.model_copy(update=no_stage)})
+    model = rig_model(spec, 1e-3)
+    if isinstance(model, FluidMountModel):
+        index, compliance, knee = 0, model.top_compliance, model.spec.vacuum_pressure
+    else:
+        index, knee = 4, model.p.f1_vacuum
+        compliance = lambda f: 1.0 / model.top_stiffness(f)  # noqa: E731
+    for value in np.concatenate([np.linspace(3 * knee, -2 * knee, 23), [knee, 1.01 * knee, 40 * knee]]):
+        expected, _ = quad(lambda s: s * compliance(s), 0.0, value, limit=400, epsabs=0.0, epsrel=1e-13)
+        y = np.zeros(7)
+        y[index] = value
+        assert model.stored_energy(y, 0.0) == pytest.approx(expected, rel=1e-11, abs=1e-300)
+
+
 def test_switch_count_bound_gives_a_clear_error(fluid):
     model = FluidMountModel(fluid)
     omega, amplitude = 2 * np.pi * 5.0, 1e-3
@@ -148,6 +177,22 @@ def test_estimator_recovers_quasi_linear_parameters_exactly():
     fit = fit_quasi_linear(freq_hz, quasi_linear_stiffness(freq_hz, **truth))
     for name, value in truth.items():
         assert getattr(fit, name) == pytest.approx(value, rel=1e-6)
+
+
+def test_estimator_jacobian_is_the_derivative_of_the_model():
+    """The fit's analytic Jacobian, dK*/d(ln p), equals central differences of K*(f; p)."""
+    from hydromount.analysis.estimation import PARAMETERS, quasi_linear_log_derivatives, quasi_linear_stiffness
+
+    freq_hz = np.linspace(1.0, 50.0, 50)
+    values = np.array([2.4e5, 150.0, 4.0e5, 1.5e3, 30.0])
+    analytic = quasi_linear_log_derivatives(freq_hz, *values)
+    for column, name in enumerate(PARAMETERS):
+        step = 1e-6
+        up, down = values.copy(), values.copy()
+        up[column] *= np.exp(step)
+        down[column] *= np.exp(-step)
+        numeric = (quasi_linear_stiffness(freq_hz, *up) - quasi_linear_stiffness(freq_hz, *down)) / (2 * step)
+        assert np.allclose(analytic[:, column], numeric, rtol=1e-6, atol=1e-8 * np.abs(numeric).max()), name
 
 
 def test_paper_values_of_mount_D_agree_with_its_parameter_file(paper):
