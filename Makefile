@@ -30,6 +30,8 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	# compile the fast solvers' kernels once, into numba's cache beside the source
 	$(BIN)/python -m hydromount.analysis.compiled
+	# and pint's unit definitions once, into its cache inside the venv
+	$(BIN)/python -m hydromount.units
 	touch $@
 
 # The fast solvers against the reference on the Fig. 8 grid, and the pipeline both ways (ratios

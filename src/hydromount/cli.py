@@ -10,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from hydromount.params import ParameterErrors
+from hydromount.errors import ParameterErrors
 
 EXIT_BAD_INPUT = 2
 

@@ -6,7 +6,8 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-from hydromount.params import ParameterError, ParameterErrors, read_yaml_mapping
+from hydromount.errors import ParameterError, ParameterErrors
+from hydromount.yaml_files import read_yaml_mapping
 
 PAPER_RESULTS_FILE = Path(__file__).resolve().parents[2] / "data" / "paper_results.yaml"
 REPLICATION_NOTES_FILE = PAPER_RESULTS_FILE.with_name("replication_notes.yaml")

@@ -25,34 +25,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Literal
 
-import yaml
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, ValidationError
 
+from hydromount.errors import ParameterError, ParameterErrors
 from hydromount.units import UnitError, to_si
+from hydromount.yaml_files import read_yaml_mapping
 
 GROUND = "ground"
 """The name of the rigid base node; no mass may take it."""
 MOUNT_NODE_NAMES = ("inertia_track", "decoupler")
 """Names of the DOFs mount sub-systems add (m_ie; m_de in a linearised non-linear mount); reserved,
 so no vehicle mass may take them."""
-
-
-class ParameterError(ValueError):
-    """One problem in one parameter file: which file, which key, what is wrong."""
-
-    def __init__(self, path: Path | str, key: str, problem: str):
-        self.path = str(path)
-        self.key = key
-        self.problem = problem
-        super().__init__(f"{self.path}: {key}: {problem}" if key else f"{self.path}: {problem}")
-
-
-class ParameterErrors(ValueError):
-    """Every problem found in one file (usually one); ``str()`` gives one line per problem."""
-
-    def __init__(self, errors: list[ParameterError]):
-        self.errors = errors
-        super().__init__("\n".join(str(e) for e in errors))
 
 
 # ---- quantity fields ------------------------------------------------------------------------------
@@ -268,49 +251,6 @@ MOUNT_SPEC_BY_TYPE: dict[str, type[_Frozen]] = {
 MountSpec = RubberMountSpec | QuasiLinearMountSpec | StiffnessTableMountSpec | FluidMountSpec | ApproximateMountSpec
 
 STIFFNESS_TABLE_COLUMNS = ("freq_hz", "amplitude_pp_mm", "re_N_per_m", "im_N_per_m")
-
-
-# ---- YAML reading ---------------------------------------------------------------------------------
-
-
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """A safe loader that refuses duplicate keys (the plain one keeps the last silently)."""
-
-
-def _construct_unique_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False):
-    seen: set = set()
-    for key_node, _ in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        if key in seen:
-            raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key!r}", key_node.start_mark)
-        seen.add(key)
-    return loader.construct_mapping(node, deep=deep)
-
-
-_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique_mapping)
-
-
-def read_yaml_mapping(path: Path | str) -> dict:
-    """Read a YAML file whose top level is a mapping; raise :class:`ParameterErrors` otherwise."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ParameterErrors([ParameterError(path, "", f"cannot read file: {exc.strerror}")]) from None
-    except UnicodeDecodeError:
-        raise ParameterErrors([ParameterError(path, "", "is not UTF-8 text")]) from None
-    try:
-        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise ParameterErrors([ParameterError(path, "", f"malformed YAML{where}: {problem}")]) from None
-    if not isinstance(data, dict):
-        raise ParameterErrors(
-            [ParameterError(path, "", f"top level must be a mapping of keys, got {type(data).__name__}")]
-        )
-    return data
 
 
 # ---- error formatting -----------------------------------------------------------------------------

@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import math
 import re
+import sys
 from functools import lru_cache
+from pathlib import Path
 
 # The physical dimensions a parameter may have, each with its SI unit (the unit the float returned
 # by :func:`to_si` is in).
@@ -43,12 +45,32 @@ class UnitError(ValueError):
     """A quantity string that cannot be read, or that has the wrong physical dimension."""
 
 
+def registry_cache_folder() -> Path:
+    """Where pint keeps its parsed unit definitions for this environment (inside it, so that it
+    goes with it): ``<sys.prefix>/var/cache/hydromount/pint``."""
+    return Path(sys.prefix) / "var" / "cache" / "hydromount" / "pint"
+
+
 @lru_cache(maxsize=1)
 def _registry():
-    # pint is imported lazily: it costs ~0.3 s, and only parameter loading needs it.
+    # pint is imported lazily: it costs ~0.1 s, and only parameter loading needs it. Parsing its
+    # definitions costs another 0.25 s in every process; its cache (written once by `make install`,
+    # :func:`warm_registry_cache`) cuts that to 0.03 s. The cache is only read where that folder
+    # exists, so parallel jobs never race to write it.
     import pint
 
-    return pint.UnitRegistry()
+    folder = registry_cache_folder()
+    return pint.UnitRegistry(cache_folder=folder) if folder.is_dir() else pint.UnitRegistry()
+
+
+def warm_registry_cache() -> Path:
+    """Create :func:`registry_cache_folder` and fill it (run once at installation)."""
+    import pint
+
+    folder = registry_cache_folder()
+    folder.mkdir(parents=True, exist_ok=True)
+    pint.UnitRegistry(cache_folder=folder)
+    return folder
 
 
 def to_si(text: object, dimension: str) -> float:
@@ -109,3 +131,7 @@ def split_quantity(text: str) -> tuple[float, str]:
         except Exception as exc:  # pint raises several types for an unreadable unit
             raise UnitError(f"unknown unit {unit!r} in {text!r}") from exc
     return float(match["number"].replace(",", "")), unit
+
+
+if __name__ == "__main__":  # `make install`: parse pint's definitions once, for every later process
+    print(f"pint's unit definitions cached in {warm_registry_cache()}")

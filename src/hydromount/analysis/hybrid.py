@@ -24,7 +24,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 FREE, UPPER, LOWER = "free", "upper", "lower"
 STOPS = (UPPER, LOWER)
@@ -105,6 +104,8 @@ def simulate(
     samples at ``t_eval`` (which must lie in ``t_span``). ``drive(t)`` gives the inputs that
     :meth:`ClearanceModel.derivative` and :meth:`ClearanceModel.pressing_force` receive after the
     mode (the piston's x [m], v [m/s] on the rig)."""
+    from scipy.integrate import solve_ivp  # here, not at the top: it costs 0.3 s to import
+
     t, t_end = float(t_span[0]), float(t_span[1])
     y, mode = np.array(y0, dtype=float), mode0
     trajectory = Trajectory()

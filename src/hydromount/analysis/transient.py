@@ -19,7 +19,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from hydromount.analysis.frf import receptance
 from hydromount.analysis.modal import state_matrix
@@ -110,6 +109,8 @@ def integrate(
     n = network.n_dof
     z0 = np.zeros(2 * n) if initial_state is None else np.asarray(initial_state, dtype=float)
     implicit = {"Radau": {"jac": a}, "BDF": {"jac": a}, "LSODA": {"jac": a}}.get(method, {})
+    from scipy.integrate import solve_ivp  # here, not at the top: it costs 0.3 s to import
+
     solution = solve_ivp(
         lambda t, z: a @ z + b * force(t),
         (t_s[0], t_s[-1]),
