@@ -229,3 +229,28 @@ def test_the_balances_limit_blas_to_one_thread():
     before = blas_threads()
     assert set(one_blas_thread(blas_threads)()) == {1}
     assert blas_threads() == before
+
+
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
+    """Fig. 7's point (5 Hz, 1 mm p-p; the fluid model's steady state repeats after 8 periods there):
+    every waveform the figure shows, from the steady state found by shooting, equals the one found by
+    waiting for the transient (Radau) to 0.5 % of its peak, and the decoupler is in the same state at
+    (nearly) every sample."""
+    import yaml
+    from conftest import REPO
+
+    from hydromount.studies.nonlinear_mounts import waveform_table
+
+    point = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["fig7"]
+    spec = load_mount(mount_file)
+    amplitude_pp_m = point["amplitude_pp_mm"] * 1e-3
+    fast = waveform_table(spec, point["freq_hz"], amplitude_pp_m, "m", solver="shooting")
+    reference = waveform_table(spec, point["freq_hz"], amplitude_pp_m, "m", solver="reference")
+    assert len(fast) == len(reference) and list(fast["quantity"]) == list(reference["quantity"])
+    assert np.allclose(fast["phase"], reference["phase"])
+    for quantity, ref in reference.groupby("quantity"):
+        found = fast.loc[ref.index, "value"].to_numpy()
+        peak = np.abs(ref["value"]).max()
+        assert np.abs(found - ref["value"].to_numpy()).max() < 5e-3 * peak, quantity
+    assert (fast["decoupler"] != reference["decoupler"]).mean() < 0.01

@@ -247,7 +247,10 @@ def cmd_waveform(args) -> None:
     _finite_positive("--freq-hz", args.freq_hz)
     _finite_positive("--amplitude-pp-mm", args.amplitude_pp_mm)
     table = _rig_errors(
-        lambda: waveform_table(spec, args.freq_hz, args.amplitude_pp_mm * 1e-3, args.label or spec.type), args.mount
+        lambda: waveform_table(
+            spec, args.freq_hz, args.amplitude_pp_mm * 1e-3, args.label or spec.type, solver=args.solver
+        ),
+        args.mount,
     )
     write_csv(table, args.out)
 
@@ -748,6 +751,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--freq-hz", type=float, required=True, help="excitation frequency [Hz]")
     p.add_argument("--amplitude-pp-mm", type=float, required=True, help="peak-to-peak displacement [mm]")
     p.add_argument("--label", default="", help="model label in the output (default: the mount type)")
+    p.add_argument(
+        "--solver",
+        choices=("shooting", "reference"),
+        default="shooting",
+        help="the steady state by Newton shooting on the compiled integrator (default) or by the scipy "
+        "reference that waits for the transient to decay",
+    )
     csv_output(p)
     p.set_defaults(run=cmd_waveform)
 

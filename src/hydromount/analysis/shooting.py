@@ -367,6 +367,49 @@ class CompiledRig:
                 return self._record(z, mode, freq_hz, amplitude_pp_m, repeat, np.zeros(0), 0, True)
         return self._record(z, mode, freq_hz, amplitude_pp_m, average_periods, np.zeros(0), 0, False)
 
+    def waveform(self, state: SteadyState, samples_per_period: int = 512):
+        """The time record of one repetition (``state.repeat_periods`` periods) of a steady state,
+        ``samples_per_period`` samples per period from its period boundary, as the reference's
+        :class:`~hydromount.analysis.rig.RigResult` (states in the Python model's layout, modes by
+        name, F_T by the Python model's own law), so either solver's waveforms go the same way."""
+        from hydromount.analysis.rig import RigResult
+
+        amplitude = 0.5 * state.amplitude_pp_m
+        omega = 2 * np.pi * state.freq_hz
+        repeat = state.repeat_periods
+        count = samples_per_period * repeat
+        t_s = repeat * np.arange(count) / (count * state.freq_hz)
+        start = np.concatenate([np.asarray(state.state, dtype=float)[: cc.N_MOUNT], [0.0, 0.0]])
+        start[5:] = 0.0
+        end, end_mode, switches, loss, samples, sample_modes = self.run(
+            start, cc.MODE_CODES[state.mode], state.freq_hz, amplitude, repeat, sample_t=t_s
+        )
+        x = amplitude * np.sin(omega * t_s)
+        v = amplitude * omega * np.cos(omega * t_s)
+        states = samples[:, : cc.N_MOUNT]
+        force = np.array(
+            [self.model.transmitted_force(t, y, xi, vi) for t, y, xi, vi in zip(t_s, states, x, v, strict=True)]
+        )
+        return RigResult(
+            freq_hz=state.freq_hz,
+            amplitude_pp_m=state.amplitude_pp_m,
+            t_s=t_s,
+            displacement_m=x,
+            velocity_m_per_s=v,
+            transmitted_force_N=force,
+            states=states,
+            modes=np.array([cc.MODE_NAMES[int(m)] for m in sample_modes]),
+            periods_to_steady_state=state.periods_integrated,
+            repeat_periods=repeat,
+            switches_per_period=switches / repeat,
+            input_work_J=float(end[5]),
+            dissipated_J=float(end[6]),
+            impact_loss_J=float(loss),
+            final_state=end[: cc.N_MOUNT],
+            final_mode=cc.MODE_NAMES[int(end_mode)],
+            periodic=state.periodic,
+        )
+
     def _record(
         self, z0, mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, periodic, run=None
     ) -> SteadyState:

@@ -181,13 +181,33 @@ def _stiffness_row(label: str, result: RigResult) -> dict:
     )
 
 
-def waveform_table(spec, freq_hz: float, amplitude_pp_m: float, label: str, periods: int = 3) -> pd.DataFrame:
+WAVEFORM_SOLVERS = ("shooting", "reference")
+"""Steady states for the waveforms: shooting on the compiled integrator, or the reference (Radau,
+waiting for the transient to decay; tests/test_fast_solvers.py holds the two together)."""
+
+
+def steady_waveform(spec, freq_hz: float, amplitude_pp_m: float, solver: str = "shooting") -> RigResult:
+    """One repetition of the rig's steady state at (f [Hz], X [m p-p]), 512 samples per period."""
+    if solver not in WAVEFORM_SOLVERS:
+        raise ValueError(f"solver must be one of {WAVEFORM_SOLVERS}, got {solver!r}")
+    model = rig_model(spec, amplitude_pp_m)
+    if solver == "reference":
+        return run_rig(model, freq_hz, amplitude_pp_m, samples_per_period=512)
+    from hydromount.analysis.shooting import CompiledRig
+
+    rig = CompiledRig(model)
+    return rig.waveform(rig.steady_state(freq_hz, amplitude_pp_m), samples_per_period=512)
+
+
+def waveform_table(
+    spec, freq_hz: float, amplitude_pp_m: float, label: str, periods: int = 3, solver: str = "shooting"
+) -> pd.DataFrame:
     """``periods`` steady periods of the internal waveforms, tidy: model, t_s, phase (time in
     periods), quantity, unit, value, decoupler (free/upper/lower). Fluid: p1, p2 [kPa];
     approximate: F1, F2 [N]; both: x [mm], F_T [N]. A steady state that repeats after m periods is
-    tiled (m < periods) or cut (m > periods) to that length."""
+    tiled (m < periods) or cut (m > periods) to that length. ``solver``: one of WAVEFORM_SOLVERS."""
     model = rig_model(spec, amplitude_pp_m)
-    result = run_rig(model, freq_hz, amplitude_pp_m, samples_per_period=512)
+    result = steady_waveform(spec, freq_hz, amplitude_pp_m, solver)
     per_period = len(result.t_s) // result.repeat_periods
     count = periods * per_period
     tiles = -(-count // len(result.t_s))
@@ -245,6 +265,11 @@ def estimate_table(stiffness: pd.DataFrame, freq_min_hz: float = 0.0, freq_max_h
         fit = fit_quasi_linear(band["freq_hz"], band["re_N_per_m"] + 1j * band["im_N_per_m"])
         key_values = dict(zip(group_keys, keys if isinstance(keys, tuple) else (keys,), strict=True))
         rows.append(
-            {**key_values, **{p: getattr(fit, p) for p in PARAMETERS}, "rms_relative_misfit": fit.rms_relative_misfit}
+            {
+                **key_values,
+                **{p: getattr(fit, p) for p in PARAMETERS},
+                "rms_relative_misfit": fit.rms_relative_misfit,
+                "identifiability": fit.identifiability,
+            }
         )
     return pd.DataFrame(rows)
