@@ -88,13 +88,12 @@ def classify_conservative_mode(network: Network, shape: np.ndarray) -> str:
     return "Front wheel hop" if dominant == wheels[0][1] else "Rear wheel hop"
 
 
-def _eigenvalues(network: Network, damping_scale: float) -> np.ndarray:
-    a = state_matrix(network)
-    n = network.n_dof
+def _eigenvalues(a: np.ndarray, n: int, damping_scale: float) -> np.ndarray:
+    """Eigenvalues of the state matrix ``a`` (of ``n`` DOFs) with its damping block scaled."""
     if damping_scale != 1.0:
         a = a.copy()
         a[n:, n:] *= damping_scale
-    return scipy.linalg.eigvals(a)
+    return scipy.linalg.eigvals(a, check_finite=False)
 
 
 def _continue_eigenvalues(network: Network, start: np.ndarray, max_steps: int = 20000) -> np.ndarray | None:
@@ -105,6 +104,7 @@ def _continue_eigenvalues(network: Network, start: np.ndarray, max_steps: int = 
     step is accepted when every branch moved less than a quarter of the distance from where it
     landed to the nearest other eigenvalue, so that no two branches can be swapped."""
     current = start.astype(complex).copy()
+    a, n = state_matrix(network), network.n_dof  # once: only the damping block's scale changes
     # Start tiny and grow geometrically: a very large damper (b_ie -> infinity) changes the
     # eigenvalues completely already at alpha ~ 1e-9.
     alpha, step = 0.0, 1e-12
@@ -113,7 +113,7 @@ def _continue_eigenvalues(network: Network, start: np.ndarray, max_steps: int = 
             return current
         active = np.flatnonzero(~np.isnan(current))
         trial_alpha = min(1.0, alpha + step)
-        trial = _eigenvalues(network, trial_alpha)
+        trial = _eigenvalues(a, n, trial_alpha)
         candidates = trial[trial.imag >= -_REAL_AXIS_TOL * np.abs(trial)]
         distance = np.abs(current[active][:, None] - candidates[None, :])
         rows, cols = linear_sum_assignment(distance)
