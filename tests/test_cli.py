@@ -85,6 +85,27 @@ def test_missing_result_file_is_a_clear_error(tmp_path, capsys):
     assert code == EXIT_BAD_INPUT and "none.csv" in capsys.readouterr().err and not out.exists()
 
 
+def test_commands_joined_by_then_run_in_order_in_one_process(tmp_path, capsys):
+    """`A --then B` runs both; a usage error in any command runs none; a failing command stops the
+    ones after it, with its exit status."""
+    first, second = tmp_path / "a.csv", tmp_path / "b.csv"
+    modal = ["modal", "--vehicle", str(VEHICLE_FILE), "--mount", str(RUBBER_FILE), "--out"]
+    assert main([*modal, str(first), "--then", "concat", "--out", str(second), str(first)]) == 0
+    assert first.read_text() == second.read_text() != ""
+    first.unlink()
+    second.unlink()
+    with pytest.raises(SystemExit) as usage:  # argparse: the second command lacks --out
+        main([*modal, str(first), "--then", "concat", str(first)])
+    assert usage.value.code == 2 and not first.exists()
+    capsys.readouterr()
+    missing = tmp_path / "none.csv"
+    assert main(["concat", "--out", str(first), str(missing), "--then", *modal, str(second)]) == EXIT_BAD_INPUT
+    assert "none.csv" in capsys.readouterr().err and not first.exists() and not second.exists()
+    with pytest.raises(SystemExit):
+        main([*modal, str(first), "--then"])
+    assert not first.exists()
+
+
 def test_rubber_damping_refuses_a_hydraulic_mount(tmp_path, capsys):
     out = tmp_path / "b.csv"
     code = main(

@@ -498,11 +498,12 @@ def cmd_concat(args) -> None:
             raise UsageError(f"--where {column}=...: no such column; columns are: {', '.join(table.columns)}")
         as_text = table[column].astype(str)
         keep = as_text == value
-        numbers = pd.to_numeric(table[column], errors="coerce")
         try:  # 10 matches 10.0 in a numeric column
-            keep |= numbers == float(value)
+            number = float(value)
         except ValueError:
-            pass
+            number = None  # then no row's number can match it (and parsing the column is skipped)
+        if number is not None:
+            keep |= pd.to_numeric(table[column], errors="coerce") == number
         if not keep.any():
             present = ", ".join(sorted(set(as_text))[:12])
             raise UsageError(f"--where {column}={value}: no row has it; values of {column} include: {present}")
@@ -611,6 +612,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="hydromount",
         description="Half-vehicle with rubber and hydraulic engine mounts (He & Singh, SAE 2007).",
+        epilog=f"Several commands can run in one process, one after the other: "
+        f"hydromount COMMAND ... {THEN} COMMAND ...",
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -950,8 +953,39 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+THEN = "--then"
+"""Separates commands run one after the other in one process: ``hydromount A ... --then B ...`` is
+``hydromount A ... && hydromount B ...`` without starting Python, numpy and pandas again (0.4-0.8 s
+a command; the pipeline's rules that make several files use it)."""
+
+
+def split_commands(argv: list[str]) -> list[list[str]]:
+    """``argv`` cut at every ``--then`` into the arguments of each command."""
+    commands = [[]]
+    for token in argv:
+        if token == THEN:
+            commands.append([])
+        else:
+            commands[-1].append(token)
+    return commands
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    """Run one command, or several separated by ``--then``: all are parsed first (a usage error in
+    any runs none), then run in order; the first that fails stops the rest, with its exit status
+    (what the earlier ones wrote stays, as with ``&&``)."""
+    commands = split_commands(list(sys.argv[1:] if argv is None else argv))
+    if any(not command for command in commands):
+        build_parser().error(f"{THEN} must separate two commands")
+    parsed = [build_parser().parse_args(command) for command in commands]
+    for args in parsed:
+        status = _run(args)
+        if status:
+            return status
+    return 0
+
+
+def _run(args) -> int:
     if args.command == "stiffness" and args.amplitude_pp_mm is None:
         args.amplitude_pp_mm = [2.0]
     if getattr(args, "pair", "") is None:
