@@ -10,8 +10,7 @@ CORES ?= all
 .PHONY: all test test-slurm install lint lock clean bench bench-sweep
 
 all: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES)
-	$(BIN)/snakemake --cores 1 --report results/report.html
+	$(BIN)/snakemake --cores $(CORES) --report results/report.html --report-after-run
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -n 2 --dist loadgroup

@@ -15,6 +15,10 @@ configfile: "config/config.yaml"
 report: "report/workflow.rst"
 
 
+# jsonschema imports rfc3987_syntax when it is installed (jupyter's jsonschema[format-nongpl] brings
+# it), and that compiles 38 grammars on import: 2 s at every Snakemake start, twice per `make all`.
+# The schema uses no IRI format, the only one it checks, so it is kept out of this process.
+sys.modules.setdefault("rfc3987_syntax", None)
 validate(config, "config/config.schema.yaml")
 
 # With --sdm conda the rule's environment provides `python`; otherwise use the interpreter that
@@ -225,6 +229,8 @@ rule fig8_sweep:
         ),
         amplitudes=" ".join(f"--amplitude-pp-mm {a}" for a in FIG8_AMPLITUDES),
         solver=config["solvers"]["rig"],
+    # long jobs first, so that the two cores stay busy to the end (issue 6: make all < 60 s)
+    priority: 1
     log:
         "logs/fig8_sweep_{model}.log",
     benchmark:
@@ -245,6 +251,8 @@ rule fig8_dynamic_stiffness:
         hydromount=HYDROMOUNT,
     log:
         "logs/fig8_dynamic_stiffness.log",
+    benchmark:
+        "benchmarks/fig8_dynamic_stiffness.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
@@ -262,12 +270,15 @@ rule fig8_figures:
         hydromount=HYDROMOUNT,
     log:
         "logs/fig8_figures.log",
+    benchmark:
+        "benchmarks/fig8_figures.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
-        "({params.hydromount} plot-stiffness --stiffness {input} --title 'Fig. 8: dynamic stiffness of mount D'"
-        " --out {output.stiffness} && {params.hydromount} plot-stiffness --stiffness {input}"
-        " --difference approximate fluid --title 'Approximate minus fluid model' --out {output.difference}) 2> {log}"
+        # one process for both (--then): Python, pandas and matplotlib start once
+        "{params.hydromount} plot-stiffness --stiffness {input} --title 'Fig. 8: dynamic stiffness of mount D'"
+        " --out {output.stiffness} --then plot-stiffness --stiffness {input}"
+        " --difference approximate fluid --title 'Approximate minus fluid model' --out {output.difference} 2> {log}"
 
 
 rule quasi_linear_estimates:
@@ -279,6 +290,8 @@ rule quasi_linear_estimates:
         hydromount=HYDROMOUNT,
     log:
         "logs/quasi_linear_estimates.log",
+    benchmark:
+        "benchmarks/quasi_linear_estimates.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
@@ -296,15 +309,20 @@ rule fig7_waveforms:
     params:
         hydromount=HYDROMOUNT,
         point=lambda wildcards: "--freq-hz {freq_hz} --amplitude-pp-mm {amplitude_pp_mm}".format(**config["fig7"]),
+        # the rig's solver; a harmonic balance has no time record, so it is shooting's then
+        solver="reference" if config["solvers"]["rig"] == "reference" else "shooting",
     log:
         "logs/fig7_waveforms.log",
+    benchmark:
+        "benchmarks/fig7_waveforms.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
-        "({params.hydromount} waveform --mount {input.fluid} --label fluid {params.point} --out {output.fluid}"
-        " && {params.hydromount} waveform --mount {input.approximate} --label approximate {params.point}"
-        " --out {output.approximate}"
-        " && {params.hydromount} concat --out {output.table} {output.fluid} {output.approximate}) 2> {log}"
+        "{params.hydromount} waveform --mount {input.fluid} --label fluid {params.point} --solver {params.solver}"
+        " --out {output.fluid}"
+        " --then waveform --mount {input.approximate} --label approximate {params.point}"
+        " --solver {params.solver} --out {output.approximate}"
+        " --then concat --out {output.table} {output.fluid} {output.approximate} 2> {log}"
 
 
 rule fig7_figure:
@@ -316,6 +334,8 @@ rule fig7_figure:
         hydromount=HYDROMOUNT,
     log:
         "logs/fig7_figure.log",
+    benchmark:
+        "benchmarks/fig7_figure.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
@@ -333,6 +353,8 @@ rule mount_D_dynamic_stiffness:
         amplitude=DIRECT_INVERSION_AMPLITUDE,
     log:
         "logs/mount_D_dynamic_stiffness.log",
+    benchmark:
+        "benchmarks/mount_D_dynamic_stiffness.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
@@ -469,6 +491,8 @@ rule vehicle_response:
         ).format(**config["fig9"]),
         rtol=FIG10["rtol"],
         solver=config["solvers"]["vehicle"],
+    # early: fig10_tables and fig10_figures wait for all seven
+    priority: 1
     log:
         "logs/vehicle_response_{model}.log",
     benchmark:
@@ -497,13 +521,15 @@ rule fig10_tables:
         hydromount=HYDROMOUNT,
     log:
         "logs/fig10_tables.log",
+    benchmark:
+        "benchmarks/fig10_tables.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
-        "({params.hydromount} concat --where quantity=acceleration --out {output.acceleration} {input.spectra}"
-        " && {params.hydromount} concat --where quantity=transmitted_force --out {output.force_spectra} {input.spectra}"
-        " && {params.hydromount} concat --where quantity=transmitted_force --out {output.force_time} {input.time}"
-        " && {params.hydromount} concat --out {output.harmonics} {input.harmonics}) 2> {log}"
+        "{params.hydromount} concat --where quantity=acceleration --out {output.acceleration} {input.spectra}"
+        " --then concat --where quantity=transmitted_force --out {output.force_spectra} {input.spectra}"
+        " --then concat --where quantity=transmitted_force --out {output.force_time} {input.time}"
+        " --then concat --out {output.harmonics} {input.harmonics} 2> {log}"
 
 
 rule fig10_figures:
@@ -527,16 +553,18 @@ rule fig10_figures:
         force_freq_hz=config["fig9"]["force_freq_hz"],
     log:
         "logs/fig10_figures.log",
+    benchmark:
+        "benchmarks/fig10_figures.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
-        "({params.hydromount} plot-vehicle --spectra {input.acceleration} --models {params.figure_models}"
+        "{params.hydromount} plot-vehicle --spectra {input.acceleration} --models {params.figure_models}"
         " --title 'Fig. 10: acceleration spectra, 1000 N engine force at 10 Hz' --out {output.fig10}"
-        " && {params.hydromount} plot-vehicle --spectra {input.acceleration} --models {params.other_models}"
+        " --then plot-vehicle --spectra {input.acceleration} --models {params.other_models}"
         " --title 'Fig. 10 with the free decoupler and the approximate model' --out {output.others}"
-        " && {params.hydromount} plot-transmitted-force --time {input.force_time} --spectra {input.force_spectra}"
+        " --then plot-transmitted-force --time {input.force_time} --spectra {input.force_spectra}"
         " --models {params.force_models} --force-freq-hz {params.force_freq_hz}"
-        " --title 'Transmitted force F_T (Eq. 15)' --out {output.force}) 2> {log}"
+        " --title 'Transmitted force F_T (Eq. 15)' --out {output.force} 2> {log}"
 
 
 rule replication:
@@ -599,8 +627,12 @@ rule sweep_plan:
     params:
         hydromount=HYDROMOUNT,
         sweep=lambda wildcards: SWEEPS[wildcards.sweep].path,
+    # the sweep's chunks are the longest jobs: plan them first
+    priority: 2
     log:
         "logs/sweeps/{sweep}/plan.log",
+    benchmark:
+        "benchmarks/sweeps/{sweep}/plan.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
@@ -625,6 +657,8 @@ rule sweep_chunk:
         # the cluster's runtime and memory from that (README, "Design sweeps").
         mem_mb=1000,
         runtime=15,
+    # the longest jobs of the pipeline: start them first
+    priority: 2
     log:
         "logs/sweeps/{sweep}/chunk_{chunk}.log",
     benchmark:
@@ -648,6 +682,8 @@ rule sweep_gather:
         sweep=lambda wildcards: SWEEPS[wildcards.sweep].path,
     log:
         "logs/sweeps/{sweep}/gather.log",
+    benchmark:
+        "benchmarks/sweeps/{sweep}/gather.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:
@@ -670,6 +706,8 @@ rule sweep_figures:
         sweep=lambda wildcards: SWEEPS[wildcards.sweep].path,
     log:
         "logs/sweeps/{sweep}/figures.log",
+    benchmark:
+        "benchmarks/sweeps/{sweep}/figures.tsv"
     conda:
         "envs/hydromount.yaml"
     shell:

@@ -149,6 +149,20 @@ def test_snakemake_lint_is_clean():
     assert lint.returncode == 0 and "Congratulations" in lint.stdout + lint.stderr, lint.stdout + lint.stderr
 
 
+def test_every_rule_that_runs_a_command_records_a_benchmark(built):
+    """Issue 6: Snakemake's benchmark: directive records every rule's cost; each job of the build left
+    its table (s, max_rss, ...)."""
+    import re
+
+    rules = {b.split(":", 1)[0]: b for b in re.split(r"^rule ", (REPO / "Snakefile").read_text(), flags=re.M)[1:]}
+    commands = [name for name, body in rules.items() if "\n    shell:" in body]
+    assert len(commands) >= 20
+    assert [name for name in commands if "\n    benchmark:\n" not in rules[name]] == []
+    tables = list((built / "benchmarks").rglob("*.tsv"))
+    assert tables and all(t.read_text().startswith("s\t") for t in tables)
+    assert {t.stem for t in tables} >= {"fig7_waveforms", "fig10_tables", "quasi_linear_estimates", "plan", "gather"}
+
+
 def test_ruff_is_clean():
     ruff = shutil.which("ruff", path=str(Path(sys.executable).parent)) or "ruff"
     result = subprocess.run([ruff, "check", "src", "tests", "tools"], capture_output=True, text=True, cwd=REPO)
