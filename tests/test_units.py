@@ -42,3 +42,31 @@ def test_paper_units_convert_to_si(text, dimension, expected):
 def test_bad_quantities_are_rejected_with_a_reason(text, dimension, fragment):
     with pytest.raises(UnitError, match=fragment):
         to_si(text, dimension)
+
+
+def test_the_cached_unit_registry_is_pint_s_own(tmp_path, monkeypatch):
+    """The registry read from the cache `make install` writes converts every unit the parameter
+    files use exactly as a registry parsed afresh; a cache folder that does not exist is not used."""
+    import pint
+
+    from hydromount.units import SI_UNIT_OF_DIMENSION, _registry, registry_cache_folder
+
+    assert registry_cache_folder().is_dir()  # written by `make install`
+    cached, fresh = _registry(), pint.UnitRegistry()
+    pairs = {
+        "N/mm": "N/m", "N*s/mm": "N*s/m", "g": "kg", "mm": "m", "cm**2": "m**2", "kPa": "Pa", "MPa": "Pa",
+        "mm**5/N": "m**5/N", "kg/cm**4": "kg/m**4", "kPa*s/cm**3": "Pa*s/m**3", "Pa*s**2/cm**6": "Pa*s**2/m**6",
+    }  # fmt: skip
+    assert set(pairs.values()) <= set(SI_UNIT_OF_DIMENSION.values())
+    for unit, si in pairs.items():
+        assert cached.Quantity(1.0, unit).to(si).magnitude == fresh.Quantity(1.0, unit).to(si).magnitude, unit
+    # Without the folder (no `make install`), pint parses afresh and nothing is written anywhere.
+    import hydromount.units as units_module
+
+    missing = tmp_path / "no_cache"
+    monkeypatch.setattr(units_module, "registry_cache_folder", lambda: missing)
+    _registry.cache_clear()
+    try:
+        assert units_module.to_si("22 N/mm", "stiffness") == 22000.0 and not missing.exists()
+    finally:
+        _registry.cache_clear()
