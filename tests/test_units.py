@@ -68,5 +68,15 @@ def test_the_cached_unit_registry_is_pint_s_own(tmp_path, monkeypatch):
     _registry.cache_clear()
     try:
         assert units_module.to_si("22 N/mm", "stiffness") == 22000.0 and not missing.exists()
+        # A cache whose entries cannot be read (half-written, or from another pint) costs only time.
+        import shutil
+
+        broken = tmp_path / "broken"
+        shutil.copytree(registry_cache_folder(), broken)
+        for entry in broken.glob("*.pickle"):
+            entry.write_bytes(entry.read_bytes()[:100])
+        monkeypatch.setattr(units_module, "registry_cache_folder", lambda: broken)
+        _registry.cache_clear()
+        assert units_module.to_si("3 kPa", "pressure") == 3000.0
     finally:
         _registry.cache_clear()

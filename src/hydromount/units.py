@@ -55,21 +55,39 @@ def registry_cache_folder() -> Path:
 def _registry():
     # pint is imported lazily: it costs ~0.1 s, and only parameter loading needs it. Parsing its
     # definitions costs another 0.25 s in every process; its cache (written once by `make install`,
-    # :func:`warm_registry_cache`) cuts that to 0.03 s. The cache is only read where that folder
-    # exists, so parallel jobs never race to write it.
+    # :func:`warm_registry_cache`) cuts that to 0.03 s. The cache is used only where that folder
+    # exists, and the folder appears complete or not at all, so parallel jobs do not race to write
+    # it. Should an entry still be stale or unreadable (pint upgraded without `make install`), pint
+    # parses afresh: the cache only ever saves time.
     import pint
 
     folder = registry_cache_folder()
-    return pint.UnitRegistry(cache_folder=folder) if folder.is_dir() else pint.UnitRegistry()
+    if not folder.is_dir():
+        return pint.UnitRegistry()
+    try:
+        return pint.UnitRegistry(cache_folder=folder)
+    except Exception:  # noqa: BLE001 - a cache entry that cannot be read is only a lost speed-up
+        return pint.UnitRegistry()
 
 
 def warm_registry_cache() -> Path:
-    """Create :func:`registry_cache_folder` and fill it (run once at installation)."""
+    """Fill :func:`registry_cache_folder` (run once at installation): built in a folder of its own
+    beside it and renamed into place, so no process ever sees it half-written."""
+    import shutil
+    import tempfile
+
     import pint
 
     folder = registry_cache_folder()
-    folder.mkdir(parents=True, exist_ok=True)
-    pint.UnitRegistry(cache_folder=folder)
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(dir=folder.parent, prefix=".pint-"))
+    try:
+        pint.UnitRegistry(cache_folder=staging)
+        if folder.exists():
+            shutil.rmtree(folder)
+        staging.rename(folder)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
     return folder
 
 
