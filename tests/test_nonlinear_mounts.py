@@ -106,7 +106,8 @@ def test_dynamic_stiffness_is_converged(fluid, which):
 @pytest.mark.parametrize("vacuum_stage", [True, False])
 def test_stored_energy_in_closed_form_is_the_quadrature(mount_file, vacuum_stage):
     """The two-stage chamber's energy (the dilogarithm closed form) equals adaptive quadrature of
-    s c(s) ds across the stage's knee and far on either side of it, with the stage and without."""
+    s c(s) ds across the stage's knee and far on either side of it, with the stage and without; near
+    zero to its absolute bound, 1e-15 c (|knee| + |value|)^2 (the docstring's)."""
     from scipy.integrate import quad
 
     from hydromount.studies.nonlinear_mounts import rig_model
@@ -124,11 +125,13 @@ def test_stored_energy_in_closed_form_is_the_quadrature(mount_file, vacuum_stage
     else:
         index, knee = 4, model.p.f1_vacuum
         compliance = lambda f: 1.0 / model.top_stiffness(f)  # noqa: E731
-    for value in np.concatenate([np.linspace(3 * knee, -2 * knee, 23), [knee, 1.01 * knee, 40 * knee]]):
+    near_zero = knee * np.array([1e-8, -1e-6, 1e-4])
+    for value in np.concatenate([np.linspace(3 * knee, -2 * knee, 23), [knee, 1.01 * knee, 40 * knee], near_zero]):
         expected, _ = quad(lambda s: s * compliance(s), 0.0, value, limit=400, epsabs=0.0, epsrel=1e-13)
         y = np.zeros(7)
         y[index] = value
-        assert model.stored_energy(y, 0.0) == pytest.approx(expected, rel=1e-11, abs=1e-300)
+        bound = 1e-15 * compliance(0.0) * (abs(knee) + abs(value)) ** 2
+        assert model.stored_energy(y, 0.0) == pytest.approx(expected, rel=1e-11, abs=bound)
 
 
 def test_switch_count_bound_gives_a_clear_error(fluid):
@@ -177,6 +180,19 @@ def test_estimator_recovers_quasi_linear_parameters_exactly():
     fit = fit_quasi_linear(freq_hz, quasi_linear_stiffness(freq_hz, **truth))
     for name, value in truth.items():
         assert getattr(fit, name) == pytest.approx(value, rel=1e-6)
+
+
+def test_estimator_says_when_the_data_do_not_fix_the_parameters():
+    """identifiability: order 1e-2 on a quasi-linear spectrum with its track resonance in the band;
+    near 0 on a plain Voigt spectrum (k_r + i w b_r), where k_1, b_ie and m_ie are not determined."""
+    from hydromount.analysis.estimation import fit_quasi_linear, quasi_linear_stiffness
+
+    freq_hz = np.linspace(1.0, 50.0, 50)
+    resonant = fit_quasi_linear(freq_hz, quasi_linear_stiffness(freq_hz, 2.4e5, 150.0, 4.0e5, 1.5e3, 30.0))
+    assert resonant.identifiability > 1e-3
+    voigt = fit_quasi_linear(freq_hz, 3.8e5 + 2j * np.pi * freq_hz * 240.0)
+    assert voigt.rms_relative_misfit < 1e-9 and voigt.identifiability < 1e-6
+    assert voigt.k_r == pytest.approx(3.8e5, rel=1e-9) and voigt.b_r == pytest.approx(240.0, rel=1e-6)
 
 
 def test_estimator_jacobian_is_the_derivative_of_the_model():

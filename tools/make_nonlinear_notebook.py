@@ -37,8 +37,16 @@ display(Image(filename=str(FIGURES / "fig8_model_difference.png")))"""
         """stiffness = pd.read_csv(RESULTS / "fig8_dynamic_stiffness.csv")
 stiffness.loc[~stiffness["periodic"], ["model", "amplitude_pp_mm", "freq_hz", "magnitude_N_per_m"]]"""
     ),
-    md("## Quasi-linear parameters vs amplitude"),
-    code("""pd.read_csv(RESULTS / "quasi_linear_estimates.csv").round(3)"""),
+    md(
+        "## Quasi-linear parameters vs amplitude\n\n"
+        "`identifiability` (smallest over largest singular value of the fit's Jacobian) near 0 means the "
+        "data do not fix every parameter: at 0.3 mm only k_r and b_r + b_ie are estimates "
+        "(paper_notes.md, A13)."
+    ),
+    code(
+        """estimates = pd.read_csv(RESULTS / "quasi_linear_estimates.csv")
+estimates.round({c: 3 for c in estimates.columns if c != "identifiability"})"""
+    ),
     md("## The text's claims about Figs. 7 and 8"),
     code(
         """studies = ["fig7_waveforms", "fig8_dynamic_stiffness", "quasi_linear_estimates"]

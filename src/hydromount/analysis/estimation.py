@@ -61,8 +61,9 @@ class QuasiLinearFit:
     identifiability: float = float("nan")
     """Smallest over largest singular value of the weighted Jacobian in log parameters at the fit
     [-]: near 0 when some combination of the parameters is not fixed by the data (a flat valley of
-    the misfit, where the values found are one point of it). 0.03-0.07 for Fig. 8's coupled
-    amplitudes, ~1e-7 at 0.3 mm, where the plate is free and the track barely moves."""
+    the misfit, where the values found are one point of it, where the fit stopped). 0.03-0.07 for
+    Fig. 8's coupled amplitudes, ~1e-7 at 0.3 mm, where the plate is free and the track barely
+    moves; NaN if the fit ended at non-finite values."""
 
     def as_dict(self) -> dict[str, float]:
         return {name: getattr(self, name) for name in PARAMETERS}
@@ -108,5 +109,9 @@ def fit_quasi_linear(freq_hz, stiffness_N_per_m) -> QuasiLinearFit:
             best = solution
     values = np.exp(best.x)
     rms = float(np.sqrt(2 * best.cost / len(freq_hz)))
-    singular = np.linalg.svd(jacobian(best.x), compute_uv=False)
-    return QuasiLinearFit(*values, rms_relative_misfit=rms, identifiability=float(singular[-1] / singular[0]))
+    columns = jacobian(best.x)
+    identifiability = np.nan
+    if np.all(np.isfinite(columns)):
+        singular = np.linalg.svd(columns, compute_uv=False)
+        identifiability = float(singular[-1] / singular[0]) if singular[0] > 0 else 0.0
+    return QuasiLinearFit(*values, rms_relative_misfit=rms, identifiability=identifiability)

@@ -93,7 +93,7 @@ def _eigenvalues(a: np.ndarray, n: int, damping_scale: float) -> np.ndarray:
     if damping_scale != 1.0:
         a = a.copy()
         a[n:, n:] *= damping_scale
-    return scipy.linalg.eigvals(a, check_finite=False)
+    return scipy.linalg.eigvals(a)
 
 
 def _continue_eigenvalues(network: Network, start: np.ndarray, max_steps: int = 20000) -> np.ndarray | None:

@@ -59,10 +59,14 @@ def stage_energy_integral(value, compliance: float, ratio: float, threshold: flo
 
     In closed form, since w = (1 - tanh u) / 2 with u = (s - a) / b and, with L = ln cosh,
     the integral of s tanh((s - a) / b) ds is a b L(u) + b^2 (u L(u) - int_0^u L) (by parts).
-    Vectorised over ``value``; tests/test_nonlinear_mounts.py holds it to quadrature."""
+    Vectorised over ``value``; tests/test_nonlinear_mounts.py holds it to quadrature. The terms at
+    ``value`` and at 0 cancel where both lie far on one side of the knee, so the absolute error is
+    about 1e-15 compliance (|a| + |value|)^2 (mount D: below 2e-17 J), not a relative one: far
+    below any energy the balance is measured against, but not small against the energy of a
+    pressure of a few pascals."""
     value = np.asarray(value, dtype=float)
     quadratic = 0.5 * value**2
-    if ratio == 1.0 or not np.isfinite(threshold):
+    if ratio == 1.0 or threshold == -np.inf:  # no vacuum stage
         return compliance * quadratic
 
     def tanh_antiderivative(s):
