@@ -16,7 +16,8 @@ report: "report/workflow.rst"
 
 
 # jsonschema imports rfc3987_syntax when it is installed (jupyter's jsonschema[format-nongpl] brings
-# it), and that compiles 38 grammars on import: 2 s at every Snakemake start, twice per `make all`.
+# it), and that compiles 38 grammars on import: 2 s at every Snakemake start (`make all`, each test
+# that runs the pipeline, each SLURM job).
 # The schema uses no IRI format, the only one it checks, so it is kept out of this process.
 sys.modules.setdefault("rfc3987_syntax", None)
 validate(config, "config/config.schema.yaml")
@@ -309,8 +310,7 @@ rule fig7_waveforms:
     params:
         hydromount=HYDROMOUNT,
         point=lambda wildcards: "--freq-hz {freq_hz} --amplitude-pp-mm {amplitude_pp_mm}".format(**config["fig7"]),
-        # the rig's solver; a harmonic balance has no time record, so it is shooting's then
-        solver="reference" if config["solvers"]["rig"] == "reference" else "shooting",
+        solver=config["solvers"]["rig"],
     log:
         "logs/fig7_waveforms.log",
     benchmark:
@@ -606,7 +606,7 @@ rule replication:
 
 def sweep_inputs(wildcards):
     """The sweep file and every parameter file its points read (a change to one reruns the sweep)."""
-    from hydromount.params import read_yaml_mapping
+    from hydromount.yaml_files import read_yaml_mapping
 
     sweep = SWEEPS[wildcards.sweep]
     files = [str(sweep.path), str(sweep.vehicle_file)]

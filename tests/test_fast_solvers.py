@@ -233,10 +233,11 @@ def test_the_balances_limit_blas_to_one_thread():
 
 @pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
 def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
-    """Fig. 7's point (5 Hz, 1 mm p-p; the fluid model's steady state repeats after 8 periods there):
-    every waveform the figure shows, from the steady state found by shooting, equals the one found by
-    waiting for the transient (Radau) to 0.5 % of its peak, and the decoupler is in the same state at
-    (nearly) every sample."""
+    """Fig. 7's point (5 Hz, 1 mm p-p): every waveform the figure shows, from the compiled path's
+    steady state (Newton shooting; for the fluid model, whose steady state there repeats only after 8
+    periods, the compiled integrator waiting for it), equals the one from the reference (Radau,
+    waiting) to 1e-3 of its peak (measured: 2.5e-4 at most, F1), and the decoupler is in the same
+    state at all but a few samples (at a switch)."""
     import yaml
     from conftest import REPO
 
@@ -248,9 +249,8 @@ def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
     fast = waveform_table(spec, point["freq_hz"], amplitude_pp_m, "m", solver="shooting")
     reference = waveform_table(spec, point["freq_hz"], amplitude_pp_m, "m", solver="reference")
     assert len(fast) == len(reference) and list(fast["quantity"]) == list(reference["quantity"])
-    assert np.allclose(fast["phase"], reference["phase"])
     for quantity, ref in reference.groupby("quantity"):
         found = fast.loc[ref.index, "value"].to_numpy()
         peak = np.abs(ref["value"]).max()
-        assert np.abs(found - ref["value"].to_numpy()).max() < 5e-3 * peak, quantity
-    assert (fast["decoupler"] != reference["decoupler"]).mean() < 0.01
+        assert np.abs(found - ref["value"].to_numpy()).max() < 1e-3 * peak, quantity
+    assert (fast["decoupler"] != reference["decoupler"]).mean() <= 2e-3

@@ -229,10 +229,11 @@ def _rig_errors(run, mount_file: str):
     """Run a rig study; a model that does not settle or chatters is a clear error, not a traceback."""
     from hydromount.analysis.hybrid import SwitchingError
     from hydromount.analysis.rig import NotPeriodicError
+    from hydromount.analysis.shooting import OutOfGapError
 
     try:
         return run()
-    except (NotPeriodicError, SwitchingError) as exc:
+    except (NotPeriodicError, SwitchingError, OutOfGapError) as exc:
         raise UsageError(f"{mount_file}: {exc}") from None
 
 
@@ -515,9 +516,10 @@ def cmd_bench(args) -> None:
     import pandas as pd
 
     from hydromount.io import write_csv
-    from hydromount.params import load_mount, read_yaml_mapping
+    from hydromount.params import load_mount
     from hydromount.studies.bench import grid_benchmark, pipeline_benchmark, scaling_benchmark
     from hydromount.studies.responses import frequency_grid
+    from hydromount.yaml_files import read_yaml_mapping
 
     config = read_yaml_mapping(args.config)
     try:
@@ -561,8 +563,8 @@ def cmd_bench(args) -> None:
 def cmd_replicate(args) -> None:
     from hydromount.io import write_csv
     from hydromount.paper import paper_results, paper_study
-    from hydromount.params import read_yaml_mapping
     from hydromount.replication import REQUIRED_COLUMNS, ROW_BUILDERS, build_replication
+    from hydromount.yaml_files import read_yaml_mapping
 
     results = {}
     for name, path in args.result:
@@ -756,10 +758,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--label", default="", help="model label in the output (default: the mount type)")
     p.add_argument(
         "--solver",
-        choices=("shooting", "reference"),
+        choices=("shooting", "reference"),  # nonlinear_mounts.WAVEFORM_SOLVERS (not imported to start fast)
         default="shooting",
-        help="the steady state by Newton shooting on the compiled integrator (default) or by the scipy "
-        "reference that waits for the transient to decay",
+        help="the steady state on the compiled integrator (Newton shooting, or waiting for the transient "
+        "where no stable period-1 orbit is found; default) or by the scipy reference that waits",
     )
     csv_output(p)
     p.set_defaults(run=cmd_waveform)
@@ -975,7 +977,7 @@ def main(argv: list[str] | None = None) -> int:
     any runs none), then run in order; the first that fails stops the rest, with its exit status
     (what the earlier ones wrote stays, as with ``&&``)."""
     commands = split_commands(list(sys.argv[1:] if argv is None else argv))
-    if any(not command for command in commands):
+    if len(commands) > 1 and any(not command for command in commands):
         build_parser().error(f"{THEN} must separate two commands")
     parsed = [build_parser().parse_args(command) for command in commands]
     for args in parsed:

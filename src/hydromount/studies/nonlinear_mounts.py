@@ -186,11 +186,12 @@ WAVEFORM_SOLVERS = ("shooting", "reference")
 waiting for the transient to decay; tests/test_fast_solvers.py holds the two together)."""
 
 
-def steady_waveform(spec, freq_hz: float, amplitude_pp_m: float, solver: str = "shooting") -> RigResult:
-    """One repetition of the rig's steady state at (f [Hz], X [m p-p]), 512 samples per period."""
+def steady_waveform(model, freq_hz: float, amplitude_pp_m: float, solver: str = "shooting") -> RigResult:
+    """One repetition of the rig's steady state of a clearance ``model`` (:func:`rig_model`) at
+    (f [Hz], X [m p-p]), 512 samples per period. "shooting": the compiled integrator's steady state
+    (Newton shooting, or waiting for the transient where Newton finds no stable period-1 orbit)."""
     if solver not in WAVEFORM_SOLVERS:
         raise ValueError(f"solver must be one of {WAVEFORM_SOLVERS}, got {solver!r}")
-    model = rig_model(spec, amplitude_pp_m)
     if solver == "reference":
         return run_rig(model, freq_hz, amplitude_pp_m, samples_per_period=512)
     from hydromount.analysis.shooting import CompiledRig
@@ -207,7 +208,7 @@ def waveform_table(
     approximate: F1, F2 [N]; both: x [mm], F_T [N]. A steady state that repeats after m periods is
     tiled (m < periods) or cut (m > periods) to that length. ``solver``: one of WAVEFORM_SOLVERS."""
     model = rig_model(spec, amplitude_pp_m)
-    result = steady_waveform(spec, freq_hz, amplitude_pp_m, solver)
+    result = steady_waveform(model, freq_hz, amplitude_pp_m, solver)
     per_period = len(result.t_s) // result.repeat_periods
     count = periods * per_period
     tiles = -(-count // len(result.t_s))
