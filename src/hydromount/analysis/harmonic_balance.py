@@ -156,12 +156,11 @@ def _compliance(spec, p1):
 
 
 def _top_volume(spec, p1):
-    from hydromount.analysis.shooting import _stage_integral
-    from hydromount.mounts.fluid import _STAGE_BLEND_PA
+    from hydromount.mounts.fluid import _STAGE_BLEND_PA, stage_integral
 
     return np.array(
         [
-            _stage_integral(
+            stage_integral(
                 value, spec.top_compliance, spec.vacuum_compliance_ratio, spec.vacuum_pressure, _STAGE_BLEND_PA
             )
             for value in p1

@@ -51,9 +51,8 @@ import scipy.linalg
 
 from hydromount.analysis.blas_threads import one_blas_thread
 from hydromount.analysis.harmonic_balance import _basis
-from hydromount.analysis.shooting import _stage_integral
 from hydromount.mounts.approximate import ApproximateMountModel
-from hydromount.mounts.fluid import _STAGE_BLEND_PA, FluidMountModel, vacuum_stage_weight
+from hydromount.mounts.fluid import _STAGE_BLEND_PA, FluidMountModel, stage_integral, vacuum_stage_weight
 
 DEFAULT_HARMONICS = 60
 DEFAULT_EPSILON = 1.0
@@ -148,7 +147,7 @@ class _FluidSystem:
         """The volume balance over C_2 [Pa] at each sample, and its derivative in each unknown."""
         s = self.s
         value = (
-            _stage_integral(z[0], s.top_compliance, s.vacuum_compliance_ratio, s.vacuum_pressure, _STAGE_BLEND_PA)
+            stage_integral(z[0], s.top_compliance, s.vacuum_compliance_ratio, s.vacuum_pressure, _STAGE_BLEND_PA)
             + s.bottom_compliance * z[1]
             - s.piston_area * x
         ) / s.bottom_compliance
@@ -210,7 +209,7 @@ class _ApproximateSystem:
     def conserved(self, z, x):
         p = self.p
         k1 = p.k_1
-        value = k1 * (_stage_integral(z[2], 1.0 / k1, p.vacuum_ratio, p.f1_vacuum, p.f1_blend) + z[0] + z[1] - x)
+        value = k1 * (stage_integral(z[2], 1.0 / k1, p.vacuum_ratio, p.f1_vacuum, p.f1_blend) + z[0] + z[1] - x)
         gradient = np.zeros_like(z)
         gradient[0] = k1
         gradient[1] = k1

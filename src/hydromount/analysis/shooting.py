@@ -33,6 +33,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from hydromount.analysis import compiled as cc
+from hydromount.mounts.fluid import stage_integral
 
 NEUTRAL_TOLERANCE = 1e-3
 """Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
@@ -90,20 +91,6 @@ class SteadyState:
 _EMPTY2 = np.zeros((1, 1))
 _EMPTY1 = np.zeros(1)
 _IDX = np.zeros(4, dtype=np.int64)
-
-
-def _log_cosh(u):
-    u = abs(u)
-    return u + np.log1p(np.exp(-2.0 * u)) - np.log(2.0)
-
-
-def _stage_integral(value, compliance, ratio, threshold, blend):
-    """The integral from 0 to ``value`` of compliance (1 + (ratio - 1) w(s)) ds, w the smooth
-    two-stage weight of :func:`hydromount.mounts.fluid.vacuum_stage_weight`."""
-    if ratio == 1.0:
-        return compliance * value
-    weight_integral = 0.5 * (value - blend * (_log_cosh((value - threshold) / blend) - _log_cosh(-threshold / blend)))
-    return compliance * (value + (ratio - 1.0) * weight_integral)
 
 
 class CompiledRig:
@@ -174,17 +161,17 @@ class CompiledRig:
         """The conserved quantity (module docstring) at a period boundary, where x = 0 [m^3 or m]."""
         p = self.p
         if self.kind == cc.FLUID:
-            return _stage_integral(y[0], p[3], p[5], p[4], p[6]) + p[7] * y[1]
-        return _stage_integral(y[4], 1.0 / p[2], p[10], p[9], p[11]) + y[0] + y[2]
+            return stage_integral(y[0], p[3], p[5], p[4], p[6]) + p[7] * y[1]
+        return stage_integral(y[4], 1.0 / p[2], p[10], p[9], p[11]) + y[0] + y[2]
 
     def _complete(self, z: np.ndarray, invariant: float) -> np.ndarray:
         """``z`` with its dependent state set so that the conserved quantity equals ``invariant``."""
         p = self.p
         z = z.copy()
         if self.kind == cc.FLUID:
-            z[1] = (invariant - _stage_integral(z[0], p[3], p[5], p[4], p[6])) / p[7]
+            z[1] = (invariant - stage_integral(z[0], p[3], p[5], p[4], p[6])) / p[7]
         else:
-            z[0] = invariant - z[2] - _stage_integral(z[4], 1.0 / p[2], p[10], p[9], p[11])
+            z[0] = invariant - z[2] - stage_integral(z[4], 1.0 / p[2], p[10], p[9], p[11])
         return z
 
     def steady_state(

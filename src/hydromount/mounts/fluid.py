@@ -43,6 +43,17 @@ def _log_cosh(u):
     return u + np.log1p(np.exp(-2.0 * u)) - np.log(2.0)
 
 
+def stage_integral(value, compliance: float, ratio: float, threshold: float, blend: float):
+    """The integral from 0 to ``value`` of c(s) ds, c(s) = compliance (1 + (ratio - 1) w(s)) with w
+    the stage weight of :func:`vacuum_stage_weight`: the top chamber's volume change [m^3] (fluid
+    model, s = p_1) or the approximate model's G(F_1) [m] (s = F_1, c = 1 / k_1); the integral of w
+    is (s - b ln cosh((s - a) / b)) / 2 plus a constant."""
+    if ratio == 1.0 or threshold == -np.inf:  # no vacuum stage
+        return compliance * value
+    weight_integral = 0.5 * (value - blend * (_log_cosh((value - threshold) / blend) - _log_cosh(-threshold / blend)))
+    return compliance * (value + (ratio - 1.0) * weight_integral)
+
+
 def _log_cosh_integral(u):
     """The integral of ln cosh s from 0 to u: for u >= 0, u^2/2 - u ln 2 + (Li2(-e^{-2u}) + pi^2/12)/2,
     since d/du Li2(-e^{-2u}) = 2 ln(1 + e^{-2u}); odd in u. (scipy's spence(z) is Li2(1 - z).)"""
