@@ -254,3 +254,20 @@ def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
         peak = np.abs(ref["value"]).max()
         assert np.abs(found - ref["value"].to_numpy()).max() < 1e-3 * peak, quantity
     assert (fast["decoupler"] != reference["decoupler"]).mean() <= 2e-3
+
+
+def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
+    """Fixed decoupler, 1 mm p-p, 38 Hz, where the monodromy by Newton's small finite-difference step
+    gave a largest multiplier anywhere in 0.77-0.93 and once called the harmonic balance's (stable)
+    orbit unstable: shooting at rtol 1e-8 and 1e-10 and the integrator started from the balance's
+    state now agree within 0.005, and all call the orbit stable."""
+    from hydromount.analysis.balance_stability import balance_stability
+    from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
+    from hydromount.studies.nonlinear_mounts import HARMONIC_BALANCE_HARMONICS
+
+    model = _model(FLUID_FILE, 1e-3, decoupler="fixed")
+    found = [CompiledRig(model, rtol=rtol).steady_state(38.0, 1e-3).largest_multiplier for rtol in (1e-8, 1e-10)]
+    balance = FixedDecouplerBalance(model, HARMONIC_BALANCE_HARMONICS)
+    stability = balance_stability(model, balance, balance.solve(38.0, 1e-3), CompiledRig(model))
+    found.append(stability.largest_multiplier)
+    assert max(found) - min(found) < 5e-3 and max(found) < 0.9 and stability.stable

@@ -36,6 +36,14 @@ from hydromount.analysis import compiled as cc
 from hydromount.mounts.fluid import stage_integral
 
 NEUTRAL_TOLERANCE = 1e-3
+NEWTON_STEP = 1e-5
+"""Finite-difference step of Newton's Jacobian, relative to each state's scale: enough to steer."""
+MONODROMY_STEP = 1e-3
+"""Step of the monodromy at the converged orbit, whose eigenvalues are the multipliers reported. The
+adaptive integrator's noise (its step sequence changes with the start state: ~rtol a run) over the
+step is the Jacobian's error: with 1e-5 the largest multiplier of the fixed decoupler's orbit at
+1 mm p-p, 38 Hz came out anywhere in 0.77-0.93 at rtol 1e-8, against 0.856 at rtol 1e-10 with any
+step; with 1e-3 it is 0.855-0.856 at every rtol (the truncation error, O(step), ~1e-3)."""
 """Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
 
 
@@ -278,10 +286,10 @@ class CompiledRig:
                 last.update(state=state, run=(end, switches, loss, modes))
             return (end[unknowns] - state[unknowns]) / scale[unknowns], end_mode
 
-        def jacobian_at(state, r0):
+        def jacobian_at(state, r0, relative_step=NEWTON_STEP):
             jacobian = np.zeros((unknowns.size, unknowns.size))
             for column, i in enumerate(unknowns):
-                step = 1e-5 * scale[i]  # well above the integration noise (~rtol), below the curvature
+                step = relative_step * scale[i]
                 if i == gap_index and state[i] + step > gap_top:
                     step = -step  # step into the gap, not out of it
                 perturbed = state.copy()
@@ -299,21 +307,18 @@ class CompiledRig:
             and previous[2].shape[0] == unknowns.size
             and not phase
         ):
-            jacobian, jacobian_point = previous[2], None
+            jacobian = previous[2]
         else:
-            jacobian, jacobian_point = jacobian_at(z, r), z.copy()
+            jacobian = jacobian_at(z, r)
         # Chord iterations with Broyden's rank-one updates: the Jacobian is kept while the residual falls
         # at least fourfold per step, and re-taken by finite differences when it does not.
-        exact = jacobian_point is not None
         for iteration in range(1, max_iterations + 1):
             norm = np.abs(r).max()
             if norm < tolerance and end_mode == mode:
-                # The monodromy at the orbit itself (finite differences there), unless the exact
-                # Jacobian in hand was taken within 1e-4 of it; the neighbour's or a Broyden-updated one
-                # is good enough to steer Newton but not to decide stability.
-                near_orbit = exact and np.abs((z[unknowns] - jacobian_point[unknowns]) / scale[unknowns]).max() <= 1e-4
-                if not near_orbit:
-                    jacobian = jacobian_at(z, r)
+                # The monodromy at the orbit itself, by finite differences with the larger step there
+                # (MONODROMY_STEP): Newton's Jacobian (the neighbour's, Broyden-updated, or at the
+                # small step) steers well but is too noisy to decide stability.
+                jacobian = jacobian_at(z, r, MONODROMY_STEP)
                 multipliers = np.linalg.eigvals(jacobian + np.eye(unknowns.size))
                 self._previous_jacobian = (mode, repeat, jacobian) if not phase else None
                 return z, multipliers, iteration - 1, last["run"]
@@ -331,11 +336,10 @@ class CompiledRig:
                     break
                 damping *= 0.5
             if np.abs(r_trial).max() > 0.25 * norm:
-                jacobian, jacobian_point, exact = jacobian_at(trial, r_trial), trial.copy(), True
+                jacobian = jacobian_at(trial, r_trial)
             else:
                 step = (trial[unknowns] - z[unknowns]) / scale[unknowns]
                 jacobian = jacobian + np.outer(r_trial - r - jacobian @ step, step) / (step @ step)
-                exact = False  # updated: no longer the finite-difference Jacobian at jacobian_point
             z, r, end_mode = trial, r_trial, trial_mode
         return None
 
