@@ -260,7 +260,7 @@ def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
     """Fixed decoupler, 1 mm p-p, 38 Hz, where the monodromy by Newton's small finite-difference step
     gave a largest multiplier anywhere in 0.77-0.93 and once called the harmonic balance's (stable)
     orbit unstable: shooting at rtol 1e-8 and 1e-10 and the integrator started from the balance's
-    state now agree within 0.005, and all call the orbit stable."""
+    state now agree within 0.005, and all call the orbit stable (shooting.MONODROMY_STEP)."""
     from hydromount.analysis.balance_stability import balance_stability
     from hydromount.analysis.harmonic_balance import FixedDecouplerBalance
     from hydromount.studies.nonlinear_mounts import HARMONIC_BALANCE_HARMONICS
@@ -271,3 +271,16 @@ def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
     stability = balance_stability(model, balance, balance.solve(38.0, 1e-3), CompiledRig(model))
     found.append(stability.largest_multiplier)
     assert max(found) - min(found) < 5e-3 and max(found) < 0.9 and stability.stable
+    # ... and a step too large breaks an orbit with short free flights: the approximate model at
+    # 2 mm, 40 Hz (plate free 9 % of the period) is stable from either start (1e-3 gave 281).
+    from hydromount.analysis.harmonic_balance_contact import ClearanceBalance
+    from hydromount.studies.nonlinear_mounts import CLEARANCE_BALANCE_HARMONICS
+
+    model = _model(APPROXIMATE_FILE, 2e-3)
+    balance, solution = ClearanceBalance(model, CLEARANCE_BALANCE_HARMONICS), None
+    for freq_hz in np.arange(30.0, 40.5, 1.0):  # continuation, as in a sweep
+        solution = balance.solve(float(freq_hz), 2e-3, initial=solution.coefficients if solution else None)
+    shooting = CompiledRig(model).steady_state(40.0, 2e-3)
+    stability = balance_stability(model, balance, solution, CompiledRig(model))
+    assert shooting.method == "shooting" and shooting.stable and stability.stable
+    assert abs(stability.largest_multiplier - shooting.largest_multiplier) < 5e-3

@@ -36,15 +36,18 @@ from hydromount.analysis import compiled as cc
 from hydromount.mounts.fluid import stage_integral
 
 NEUTRAL_TOLERANCE = 1e-3
+"""Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
 NEWTON_STEP = 1e-5
 """Finite-difference step of Newton's Jacobian, relative to each state's scale: enough to steer."""
-MONODROMY_STEP = 1e-3
+MONODROMY_STEP = 1e-4
 """Step of the monodromy at the converged orbit, whose eigenvalues are the multipliers reported. The
 adaptive integrator's noise (its step sequence changes with the start state: ~rtol a run) over the
-step is the Jacobian's error: with 1e-5 the largest multiplier of the fixed decoupler's orbit at
-1 mm p-p, 38 Hz came out anywhere in 0.77-0.93 at rtol 1e-8, against 0.856 at rtol 1e-10 with any
-step; with 1e-3 it is 0.855-0.856 at every rtol (the truncation error, O(step), ~1e-3)."""
-"""Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
+step is the Jacobian's error, and a step too large changes the orbit's sequence of switches: with
+1e-5 the largest multiplier of the fixed decoupler's orbit at 1 mm p-p, 38 Hz came out anywhere in
+0.77-0.93 at rtol 1e-8 (0.856 at rtol 1e-10), with 1e-4 it is 0.852-0.856; with 1e-3 it is 0.855 but
+the approximate model's orbit at 2 mm, 40 Hz (free 9 % of the period) gave 281 instead of 0.35. On
+the Fig. 8 grid 1e-4 calls unstable exactly the fluid model's four orbits at 1 mm, 3-6 Hz (3e-4
+adds 0.5 mm, 1 Hz)."""
 
 
 class OutOfGapError(RuntimeError):
