@@ -301,3 +301,33 @@ def test_the_quasi_linear_estimate_of_the_fluid_mount_gives_table4s_vehicle(tmp_
     paper_mode = table4[table4["mode"] == bounce["mode"]].iloc[0]
     assert bounce["natural_frequency_hz"] == pytest.approx(paper_mode["fn_hz"], rel=0.03)
     assert bounce["damping_ratio_pct"] == pytest.approx(paper_mode["zeta_pct"], rel=0.10)
+
+
+def test_the_pareto_front_is_not_decided_by_solver_noise(tmp_path):
+    """Points whose high-frequency stiffness differs only by the solver's noise (as at decoupler gaps
+    the plate never closes) tie: the better-damped one is on the front, the other is not, whichever
+    way the noise goes; a real difference in stiffness still puts the softer point on it."""
+    from hydromount.sweeps.figures import tradeoff_table
+
+    sweep = load_sweep(_write_sweep(tmp_path))
+    axis = sweep.axes[0].column
+
+    def table(stiffness_by_point, damping_by_point):
+        rows = []
+        for point, (stiffness, damping) in enumerate(zip(stiffness_by_point, damping_by_point, strict=True)):
+            at = {"point_id": point, "mount": "fluid", axis: 0.3 + 0.3 * point}
+            rows.append({**at, "output": "dynamic_stiffness", "quantity": "magnitude", "amplitude_pp_mm": 1.0,
+                         "freq_hz": 15.0, "mode": np.nan, "value": stiffness})  # fmt: skip
+            for quantity, value in (
+                ("natural_frequency", 9.0),
+                ("damping_ratio", damping),
+                ("engine_energy_share", 0.9),
+            ):
+                rows.append({**at, "output": "modes", "quantity": quantity, "amplitude_pp_mm": np.nan,
+                             "freq_hz": np.nan, "mode": "Engine bounce", "value": value})  # fmt: skip
+        return pd.DataFrame(rows)
+
+    for noise in (-3e-9, 3e-9):
+        front = tradeoff_table(table([391832.3 * (1 + noise), 391832.3], [26.7, 26.9]), sweep)
+        assert front["pareto"].tolist() == [False, True]
+    assert tradeoff_table(table([380000.0, 391832.3], [26.7, 26.9]), sweep)["pareto"].tolist() == [True, True]

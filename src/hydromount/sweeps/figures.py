@@ -86,17 +86,21 @@ def tradeoff_table(table: pd.DataFrame, sweep: Sweep) -> pd.DataFrame:
     pareto = []
     for row in out.itertuples():
         same = out[out["mount"] == row.mount]
-        dominated = (
-            (same["damping_ratio_pct"] >= row.damping_ratio_pct)
-            & (same["high_freq_stiffness_N_per_m"] <= row.high_freq_stiffness_N_per_m)
-            & (
-                (same["damping_ratio_pct"] > row.damping_ratio_pct)
-                | (same["high_freq_stiffness_N_per_m"] < row.high_freq_stiffness_N_per_m)
-            )
-        ).any()
-        pareto.append(not dominated)
+        damping, stiffness = same["damping_ratio_pct"], same["high_freq_stiffness_N_per_m"]
+        # Values within TIE_TOLERANCE of each other are equal: the steady states are accurate to
+        # ~1e-7, and at gaps the plate never closes the stiffness differs from point to point only
+        # by the solver's noise (3e-9), which must not decide who is on the front.
+        more_damping = damping > row.damping_ratio_pct * (1 + TIE_TOLERANCE)
+        less_stiff = stiffness < row.high_freq_stiffness_N_per_m * (1 - TIE_TOLERANCE)
+        as_damped = damping >= row.damping_ratio_pct * (1 - TIE_TOLERANCE)
+        as_soft = stiffness <= row.high_freq_stiffness_N_per_m * (1 + TIE_TOLERANCE)
+        pareto.append(not (as_damped & as_soft & (more_damping | less_stiff)).any())
     out["pareto"] = pareto
     return out
+
+
+TIE_TOLERANCE = 1e-6
+"""Relative difference below which two points' damping or stiffness count as equal on the front."""
 
 
 def _tradeoff_panel(ax, data: pd.DataFrame, y: str, scale: float, colour, pareto: bool):
