@@ -34,7 +34,7 @@ $(STAMP): requirements.lock pyproject.toml
 	touch $@
 
 # The fast solvers against the reference on the Fig. 8 grid, and the pipeline both ways (ratios
-# measured in one run; about half an hour, most of it the reference).
+# measured in one run; about 45 minutes, most of it the reference solvers).
 bench: $(STAMP)
 	$(BIN)/hydromount bench --pipeline
 
