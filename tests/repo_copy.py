@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 import subprocess
 import sys
@@ -48,3 +49,29 @@ def snakemake(workdir: Path, *args: str, timeout_s: float | None = None) -> subp
     return subprocess.run(
         snakemake_command(workdir, *args), capture_output=True, text=True, cwd=workdir, timeout=timeout_s
     )
+
+
+_JOB = re.compile(r"^(?:local)?rule (?P<rule>\w+):$")
+_FIELD = re.compile(r"^    (?P<key>\w+): (?P<value>.*)$")
+
+
+def dry_run_jobs(workdir: Path, *args: str) -> list[dict[str, str]]:
+    """Every job of the DAG as Snakemake's dry run of all of it prints it (--forceall -n -p): its
+    rule, fields (input, output, log, benchmark, ... as printed: files joined by ", ") and shell
+    command. What the pipeline builds, asked of Snakemake rather than copied."""
+    run = snakemake(workdir, "--dry-run", "--forceall", "--printshellcmds", *args)
+    assert run.returncode == 0, run.stderr[-4000:]
+    jobs: list[dict[str, str]] = []
+    for line in (run.stdout + "\n" + run.stderr).splitlines():
+        if job := _JOB.match(line):
+            jobs.append({"rule": job["rule"]})
+        elif jobs and (field := _FIELD.match(line)):
+            jobs[-1].setdefault(field["key"], field["value"])
+        elif jobs and line.startswith("Shell command: "):
+            jobs[-1]["shell"] = line.removeprefix("Shell command: ")
+    return jobs
+
+
+def files(job: dict[str, str], field: str) -> list[str]:
+    """The files of one field of a job of :func:`dry_run_jobs` (none if it has no such field)."""
+    return job[field].split(", ") if field in job else []

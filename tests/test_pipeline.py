@@ -14,55 +14,42 @@ import nbformat
 import pandas as pd
 import pytest
 from conftest import REPO
-from repo_copy import snakemake
+from repo_copy import dry_run_jobs, files, snakemake
 
 # One build for every test of this module, tests/test_figure_data.py and tests/test_report_browser.py:
 # the session fixture `built` of conftest.py, shared by the workers through a file lock.
 pytestmark = [pytest.mark.pipeline, pytest.mark.xdist_group("pipeline")]
 
-EXPECTED_OUTPUTS = [
-    "results/table1_models.csv",
-    "results/table3_modes_rubber.csv",
-    "results/table4_modes_quasilinear.csv",
-    "results/rubber_damping_inference.csv",
-    "results/replication.csv",
-    "figures/fig2_engine_bounce_mode.png",
-    "figures/fig3_coupled_modes.png",
-    "results/mount_D_dynamic_stiffness.csv",
-    "results/fig4_accelerance.csv",
-    "figures/fig4_accelerance.png",
-    "results/fig9_displacement_spectra.csv",
-    "figures/fig9_displacement_spectra.png",
-    "results/fig7_waveforms.csv",
-    "figures/fig7_waveforms.png",
-    "results/fig8_dynamic_stiffness.csv",
-    "figures/fig8_dynamic_stiffness.png",
-    "figures/fig8_model_difference.png",
-    "results/quasi_linear_estimates.csv",
-    "results/fig10_acceleration_spectra.csv",
-    "results/fig10_transmitted_force_spectra.csv",
-    "results/fig10_transmitted_force_time.csv",
-    "results/fig10_harmonics.csv",
-    "figures/fig10_acceleration_spectra.png",
-    "figures/fig10_other_mounts.png",
-    "figures/fig10_transmitted_force.png",
-    "results/sweeps/decoupler_design/table.csv",
-    "figures/sweeps/decoupler_design_stiffness_map.png",
-    "figures/sweeps/decoupler_design_tradeoff.png",
-]
-# Every figure is also written as a vector PDF beside its PNG.
-EXPECTED_PDFS = [p.replace(".png", ".pdf") for p in EXPECTED_OUTPUTS if p.endswith(".png")]
+
+@pytest.fixture(scope="module")
+def jobs(built):
+    """Every job of the pipeline, as Snakemake plans it in the build."""
+    return dry_run_jobs(built, "--configfile", "tests/config_ci.yaml")
 
 
-def test_every_output_is_built(built):
-    missing = [p for p in EXPECTED_OUTPUTS + EXPECTED_PDFS if not (built / p).is_file()]
+@pytest.fixture(scope="module")
+def targets(jobs):
+    """The files of `rule all` (every file of the report), as Snakemake reads them from the rules."""
+    (everything,) = [job for job in jobs if job["rule"] == "all"]
+    return files(everything, "input")
+
+
+def test_every_output_is_built(built, targets):
+    # every table and figure of the paper, the replication table and the example sweep's files
+    assert len(targets) >= 38
+    anchors = {"results/replication.csv", "figures/fig10_other_mounts.pdf", "results/sweeps/decoupler_design/table.csv"}
+    assert anchors <= set(targets)
+    # every figure as PNG and as vector PDF
+    pngs = sorted(p for p in targets if p.endswith(".png"))
+    assert pngs and pngs == sorted(p.replace(".pdf", ".png") for p in targets if p.endswith(".pdf"))
+    missing = [p for p in targets if not (built / p).is_file()]
     assert not missing
     assert (built / "results" / "report.html").stat().st_size > 10_000
 
 
-def test_report_contains_every_figure_and_table(built):
+def test_report_contains_every_figure_and_table(built, targets):
     html = (built / "results" / "report.html").read_text(errors="replace")
-    for output in EXPECTED_OUTPUTS + EXPECTED_PDFS:
+    for output in targets:
         assert Path(output).name in html, output
 
 
@@ -132,17 +119,14 @@ def test_snakemake_lint_is_clean():
     assert lint.returncode == 0 and "Congratulations" in lint.stdout + lint.stderr, lint.stdout + lint.stderr
 
 
-def test_every_rule_that_runs_a_command_records_a_benchmark(built):
+def test_every_rule_that_runs_a_command_records_a_benchmark(built, jobs):
     """Issue 6: Snakemake's benchmark: directive records every rule's cost; each job of the build left
     its table (s, max_rss, ...)."""
-    import re
-
-    rules = {b.split(":", 1)[0]: b for b in re.split(r"^rule ", (REPO / "Snakefile").read_text(), flags=re.M)[1:]}
-    commands = [name for name, body in rules.items() if "\n    shell:" in body]
-    assert len(commands) >= 20
-    assert [name for name in commands if "\n    benchmark:\n" not in rules[name]] == []
-    tables = list((built / "benchmarks").rglob("*.tsv"))
-    assert tables and all(t.read_text().startswith("s\t") for t in tables)
+    commands = [job for job in jobs if job.get("shell", "None") != "None"]
+    assert len({job["rule"] for job in commands}) >= 20
+    assert [job["rule"] for job in commands if "benchmark" not in job] == []
+    tables = [built / job["benchmark"] for job in commands]
+    assert all(t.read_text().startswith("s\t") for t in tables)
     assert {t.stem for t in tables} >= {"fig7_waveforms", "fig10_tables", "quasi_linear_estimates", "plan", "gather"}
 
 

@@ -39,8 +39,8 @@ def test_caption_is_valid_restructured_text(caption):
 
 def test_every_figure_caption_links_its_pdf():
     """A PNG's caption links the vector PDF of the same figure (the report holds both)."""
-    snakefile = (REPORT.parent / "Snakefile").read_text()
-    figures = re.findall(r'\*\*figure\(\s*"([^"]+)",\s*"report/([^"]+)"', snakefile)
+    rules = "".join(path.read_text() for path in sorted((REPORT.parent / "rules").glob("*.smk")))
+    figures = re.findall(r'\*\*figure\(\s*"([^"]+)",\s*"report/([^"]+)"', rules)
     assert len(figures) >= 12
     for stem, caption in figures:
         expected = Path(stem).name.replace("{sweep}", "decoupler_design") + ".pdf"

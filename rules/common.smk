@@ -1,0 +1,166 @@
+# What the rules of rules/*.smk share: the config's inputs, the report's layout, and the fields of
+# every rule that runs the hydromount command. Snakemake's linter wants a workflow of several files
+# to keep its functions apart from its rules, so the few functions of one section are here too.
+from snakemake.io import is_flagged
+
+VEHICLE = config["vehicle"]
+RUBBER = config["mounts"]["rubber"]
+QUASI_LINEAR = config["mounts"]["quasi_linear"]
+DIRECT_INVERSION = config["mounts"]["direct_inversion"]
+FLUID = config["mounts"]["fluid"]
+APPROXIMATE = config["mounts"]["approximate"]
+PAPER = config["paper_results"]
+NOTES = config["replication_notes"]
+
+
+# ---- the fields every rule with a command shares ---------------------------------------------------
+# Relative to rules/, where the rules are defined.
+HYDROMOUNT_ENV = "../envs/hydromount.yaml"
+
+
+def log_stem(command_rule):
+    """The name of a rule's log (logs/<stem>.log) and benchmark (benchmarks/<stem>.tsv): the rule's
+    name and its wildcards, one file a job; a design sweep's jobs under sweeps/<sweep>/."""
+    name, wildcards = command_rule.name, sorted(command_rule.wildcard_names - {"sweep"})
+    if "sweep" in command_rule.wildcard_names:
+        name = f"sweeps/{{sweep}}/{name.removeprefix('sweep_')}"
+    return "_".join([name, *(f"{{{wildcard}}}" for wildcard in wildcards)])
+
+
+def runs_hydromount(command_rule):
+    """The fields every command of the workflow has, given to its rule as if written in it. They
+    are the command (params.hydromount), its conda environment (used with --sdm conda), its stderr
+    in logs/ and its cost in benchmarks/ (issue 6)."""
+    stem = log_stem(command_rule)
+    command_rule.set_params(hydromount=HYDROMOUNT)
+    command_rule.log_modifier = command_rule.benchmark_modifier = workflow.modifier.path_modifier
+    command_rule.set_log(f"logs/{stem}.log")
+    command_rule.benchmark = f"benchmarks/{stem}.tsv"
+    command_rule.conda_env = HYDROMOUNT_ENV
+
+
+# ---- report layout --------------------------------------------------------------------------------
+# Snakemake's report sorts its categories, subcategories and the rows of a labelled subcategory as
+# text, so the names carry the paper's order: Tables 1, 3, 4, then Figs. 2-4 and 7-10, then their
+# data; the paper-vs-replication table; then what the paper does not have. Each row's first label
+# ("no.") is its place in that order. Every figure is in the report twice: its 300 dpi PNG (shown,
+# with the caption) and its vector PDF (under "Figures as PDF", linked from the PNG's caption).
+THE_PAPER = "1. The paper"
+PAPER_VS_REPLICATION = "2. Paper vs replication"
+BEYOND_THE_PAPER = "3. Beyond the paper"
+PDF_CAPTION = "report/figure_pdf.rst"
+
+
+def reported(path, caption, category, subcategory, order, item, shows):
+    """An output in the report, in its category and subcategory at place ``order``. ``caption`` is
+    relative to the repository (Snakemake reads it relative to the file that defines the rule)."""
+    return report(
+        path,
+        caption=f"{workflow.basedir}/{caption}",
+        category=category,
+        subcategory=subcategory,
+        labels={"no.": f"{order:02d}", "item": item, "shows": shows},
+    )
+
+
+def figure(stem, caption, category, order, item, shows, key=""):
+    """A figure's two files, ``{key}png`` (300 dpi, shown with ``caption``) and ``{key}pdf``
+    (vector): output entries for a rule, ``**figure(...)``."""
+    subcategory = "2. Figures" if category == THE_PAPER else "1. Figures"
+    pdf_subcategory = "4. Figures as PDF" if category == THE_PAPER else "3. Figures as PDF"
+    return {
+        f"{key}png": reported(f"{stem}.png", caption, category, subcategory, order, item, shows),
+        f"{key}pdf": reported(f"{stem}.pdf", PDF_CAPTION, category, pdf_subcategory, order, item, f"{shows} (PDF)"),
+    }
+
+
+def reported_outputs():
+    """Every file of the report, of every design sweep: what `rule all` builds (the rules defined
+    so far, so call it after the last include)."""
+    return [
+        path
+        for workflow_rule in workflow.rules
+        for pattern in workflow_rule.output
+        if is_flagged(pattern, "report")
+        for path in (expand(str(pattern), sweep=list(SWEEPS)) if pattern.get_wildcard_names() else [str(pattern)])
+    ]
+
+
+def frequency_grid(settings):
+    """The 'hydromount' options of a frequency grid (config fig4, fig8)."""
+    return "--freq-min-hz {freq_min_hz} --freq-max-hz {freq_max_hz} --freq-step-hz {freq_step_hz}".format(**settings)
+
+
+# Fig. 9's engine force and the record that becomes its spectrum; Fig. 10 uses the same.
+FORCE_RECORD = (
+    "--force-amplitude-n {force_amplitude_n} --force-freq-hz {force_freq_hz} --duration-s {duration_s}"
+    " --sample-rate-hz {sample_rate_hz} --window {window}"
+).format(**config["fig9"])
+
+
+# ---- rig (rules/rig.smk) ----------------------------------------------------------------------------
+def amplitude_label(amplitude_pp_mm):
+    """File-name form of an amplitude: 2.0 -> "2", 0.3 -> "0.3"."""
+    return f"{float(amplitude_pp_mm):g}"
+
+
+FIG8_AMPLITUDES = [amplitude_label(a) for a in config["fig8"]["amplitudes_pp_mm"]]
+DIRECT_INVERSION_AMPLITUDE = amplitude_label(config["direct_inversion_amplitude_pp_mm"])
+RIG_MOUNTS = {
+    "fluid": FLUID,
+    "approximate": APPROXIMATE,
+    "approximate_flow_law": config["mounts"]["approximate_flow_law"],
+}
+
+
+# ---- vehicle (rules/vehicle.smk) --------------------------------------------------------------------
+FIG10 = config["fig10"]
+# run_models (optional) runs a subset of fig10.models, e.g. in CI (tests/config_ci.yaml).
+FIG10_MODELS = list(FIG10.get("run_models", FIG10["models"]))
+# config/config.schema.yaml checks every key; the one check left here compares keys with one another
+# (a label named in fig10 is one of the models run), which a JSON schema cannot state.
+for _label in [*FIG10_MODELS, FIG10["reference"], *FIG10["figure_models"], *FIG10["other_models"]]:
+    if _label not in FIG10["models"] or _label not in FIG10_MODELS:
+        raise ValueError(
+            f"config fig10: model {_label!r} is not one of fig10.models that are run ({', '.join(FIG10_MODELS)})"
+        )
+
+
+def fig10_variant(wildcards):
+    """The 'hydromount vehicle' options that change a model's mount (decoupler, non-linearities)."""
+    model = FIG10["models"][wildcards.model]
+    options = [f"--decoupler {model['decoupler']}"] if "decoupler" in model else []
+    if not model.get("vacuum_stage", True):
+        options.append("--no-vacuum-stage")
+    if not model.get("turbulent_track", True):
+        options.append("--laminar-track")
+    return " ".join(options)
+
+
+# ---- design sweeps (rules/sweeps.smk) ---------------------------------------------------------------
+# By the name in each sweep file. Reading a sweep file is cheap (its points are only counted here;
+# rule sweep_plan validates them), and the chunk count fixes the DAG.
+sys.path.insert(0, f"{workflow.basedir}/src")
+from hydromount.sweeps.spec import load_sweep  # noqa: E402
+
+SWEEPS = {sweep.name: sweep for sweep in map(load_sweep, config.get("sweeps", []))}
+
+
+def sweep_inputs(wildcards):
+    """The sweep file and every parameter file its points read (a change to one reruns the sweep)."""
+    from hydromount.yaml_files import read_yaml_mapping
+
+    sweep = SWEEPS[wildcards.sweep]
+    files = [str(sweep.path), str(sweep.vehicle_file)]
+    for mount in sweep.spec.mounts:
+        path = sweep.mount_file(mount)
+        files.append(str(path))
+        fluid_model = read_yaml_mapping(path).get("fluid_model")  # an approximate mount's source
+        if isinstance(fluid_model, str):
+            files.append(str((path.parent / fluid_model).resolve()))
+    return files
+
+
+def sweep_file(wildcards):
+    """The sweep file of a sweep's job (its commands' first argument)."""
+    return SWEEPS[wildcards.sweep].path

@@ -1,0 +1,89 @@
+# Figs. 4 and 9 of the paper: the linear vehicle's responses with the rubber and the quasi-linear mount,
+# and mount D by direct inversion of its measured stiffness: accelerance (Fig. 4) and displacement
+# spectra under an engine force (Fig. 9).
+
+
+rule fig4_accelerance:
+    input:
+        vehicle=VEHICLE,
+        rubber=RUBBER,
+        quasi_linear=QUASI_LINEAR,
+        direct_inversion=DIRECT_INVERSION,
+        table=rules.mount_D_dynamic_stiffness.output.table,
+    output:
+        table=reported(
+            "results/fig4_accelerance.csv",
+            "report/fig4_data.rst",
+            THE_PAPER,
+            "3. Data of the figures",
+            4,
+            "Fig. 4 data",
+            "accelerance FRFs",
+        ),
+    params:
+        grid=frequency_grid(config["fig4"]),
+    shell:
+        "{params.hydromount} frf --vehicle {input.vehicle} --mount rubber={input.rubber}"
+        " --mount quasi_linear={input.quasi_linear} --mount direct_inversion={input.direct_inversion}"
+        " --pair engine:engine --pair front_body:front_wheel --quantity accelerance {params.grid}"
+        " --out {output.table} 2> {log}"
+
+
+rule fig4_figure:
+    input:
+        frf=rules.fig4_accelerance.output.table,
+    output:
+        **figure(
+            "figures/fig4_accelerance",
+            "report/fig4.rst",
+            THE_PAPER,
+            4,
+            "Fig. 4",
+            "accelerance, rubber vs mount D",
+        ),
+    params:
+        title="Fig. 4: accelerance spectra, rubber vs hydraulic mount D",
+    shell:
+        "{params.hydromount} plot-frf --frf {input.frf} --title '{params.title}' --out {output.pdf} --out {output.png} 2> {log}"
+
+
+rule fig9_displacement_spectra:
+    input:
+        vehicle=VEHICLE,
+        rubber=RUBBER,
+        quasi_linear=QUASI_LINEAR,
+    output:
+        table=reported(
+            "results/fig9_displacement_spectra.csv",
+            "report/fig9_data.rst",
+            THE_PAPER,
+            "3. Data of the figures",
+            9,
+            "Fig. 9 data",
+            "displacement spectra",
+        ),
+    params:
+        settings=FORCE_RECORD,
+    shell:
+        "{params.hydromount} spectra --vehicle {input.vehicle} --mount rubber={input.rubber}"
+        " --mount quasi_linear={input.quasi_linear} --force-dof engine {params.settings} --out {output.table} 2> {log}"
+
+
+rule fig9_figure:
+    input:
+        spectra=rules.fig9_displacement_spectra.output.table,
+    output:
+        **figure(
+            "figures/fig9_displacement_spectra",
+            "report/fig9.rst",
+            THE_PAPER,
+            9,
+            "Fig. 9",
+            "displacement spectra, rubber vs mount D",
+        ),
+    params:
+        title="Fig. 9: displacement spectra, 1000 N engine force at 10 Hz",
+    shell:
+        "{params.hydromount} plot-spectra --spectra {input.spectra} --dof engine --dof front_body --dof front_wheel"
+        " --dof center_body --dof rear_body --dof rear_wheel --title '{params.title}'"
+        " --out {output.pdf} --out {output.png} 2> {log}"
