@@ -60,6 +60,8 @@ properties:
     additionalProperties: false
   fig10:
     type: object
+    # Each label of reference, figure_models, other_models and run_models is a key of models (and
+    # one that is run): a check across keys, which a JSON schema cannot state (rules/common.smk).
     properties:
       reference: {type: string}
       figure_models: {type: array, items: {type: string}, minItems: 1}
