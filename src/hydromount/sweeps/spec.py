@@ -20,15 +20,9 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import AfterValidator, Field, model_validator
 
-from hydromount.params import (
-    ParameterError,
-    ParameterErrors,
-    _Frozen,
-    _validate,
-    load_mount,
-    load_vehicle,
-    read_yaml_mapping,
-)
+from hydromount.params import ParameterError, ParameterErrors, load_mount, load_vehicle, read_yaml_mapping
+from hydromount.params.loaders import _validate
+from hydromount.params.specs import _Frozen
 from hydromount.units import UnitError, split_quantity
 
 TARGETS = ("mount", "vehicle")

@@ -1,0 +1,274 @@
+"""The parameter files' contents as frozen pydantic models, every quantity converted to SI by its
+field type (a string in the paper's units, "22 N/mm", becomes 22000.0): the vehicle (Table 2) and
+each mount sub-system, selected by its ``type`` key."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Annotated, Literal
+
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict
+
+from hydromount.units import UnitError, to_si
+
+GROUND = "ground"
+"""The name of the rigid base node; no mass may take it."""
+MOUNT_NODE_NAMES = ("inertia_track", "decoupler", "short_passage")
+"""Names of the DOFs mount sub-systems add (m_ie; m_de in a linearised non-linear mount; a linearised
+bushing's long passage takes m_ie's and its short passage the third); reserved, so no vehicle mass may
+take them."""
+
+
+# ---- quantity fields ------------------------------------------------------------------------------
+
+
+def _quantity(dimension: str):
+    def parse(value: object) -> float:
+        try:
+            return to_si(value, dimension)
+        except UnitError as exc:
+            raise ValueError(str(exc)) from None
+
+    return BeforeValidator(parse)
+
+
+def _positive(value: float) -> float:
+    if not value > 0.0:
+        raise ValueError(f"must be positive, got {value:g} (SI)")
+    return value
+
+
+def _non_negative(value: float) -> float:
+    if not value >= 0.0:
+        raise ValueError(f"must not be negative, got {value:g} (SI)")
+    return value
+
+
+Mass_kg = Annotated[float, _quantity("mass"), AfterValidator(_positive)]
+Stiffness_N_per_m = Annotated[float, _quantity("stiffness"), AfterValidator(_positive)]
+Damping_Ns_per_m = Annotated[float, _quantity("damping"), AfterValidator(_non_negative)]
+Length_m = Annotated[float, _quantity("length")]
+PositiveLength_m = Annotated[float, _quantity("length"), AfterValidator(_positive)]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
+
+
+# ---- vehicle --------------------------------------------------------------------------------------
+
+
+class MassSpec(_Frozen):
+    """One lumped mass of the vehicle (Table 2), in SI."""
+
+    label: str
+    role: Literal["engine", "body", "wheel"]
+    mass: Mass_kg
+    # Longitudinal station of the mass [m]. The paper gives none; it is used only to draw the
+    # half-vehicle, to order body masses front to rear and to tell front from rear wheel hop.
+    position: Length_m
+
+
+class ConnectionSpec(_Frozen):
+    """A Voigt element (spring k and dashpot c in parallel) between two nodes, in SI."""
+
+    symbol: str
+    between: tuple[str, str]
+    stiffness: Stiffness_N_per_m
+    damping: Damping_Ns_per_m
+
+
+class MountSlotSpec(_Frozen):
+    """Where the mount sub-system sits: between the engine mass and the body mass it supports."""
+
+    engine: str
+    body: str
+
+
+class VehicleSpec(_Frozen):
+    """A vehicle network: masses, connections and the mount slot, all in SI."""
+
+    name: str
+    source: str = ""
+    masses: dict[str, MassSpec]
+    connections: dict[str, ConnectionSpec]
+    mount_slot: MountSlotSpec
+
+
+# ---- mounts ---------------------------------------------------------------------------------------
+
+
+class RubberMountSpec(_Frozen):
+    """Rubber mount of Fig. 1(b): k_r and b_r in parallel (Voigt), in SI."""
+
+    type: Literal["rubber"]
+    name: str
+    source: str = ""
+    k_r: Stiffness_N_per_m
+    b_r: Damping_Ns_per_m
+
+
+class QuasiLinearMountSpec(_Frozen):
+    """Quasi-linear hydraulic mount of Fig. 1(c) [ref. 3], in SI.
+
+    k_r, b_r: rubber path (engine to body); k_1: top-chamber stiffness (engine to m_ie);
+    b_ie: inertia-track damping (m_ie to body); m_ie: effective inertia-track fluid mass.
+    ``excitation_pp`` is the peak-to-peak displacement at which the parameters were estimated.
+    """
+
+    type: Literal["quasi_linear"]
+    name: str
+    source: str = ""
+    excitation_pp: PositiveLength_m
+    k_r: Stiffness_N_per_m
+    b_r: Damping_Ns_per_m
+    k_1: Stiffness_N_per_m
+    b_ie: Damping_Ns_per_m
+    m_ie: Mass_kg
+    # How m_ie's inertia acts (paper_notes.md, A4): on its absolute acceleration, as Table 4 needs,
+    # or on its motion relative to the body (the mount housing), as the fluid model's Eqs. (13)-(16) imply.
+    m_ie_inertia: Literal["absolute", "relative_to_body"] = "absolute"
+
+
+@dataclass(frozen=True)
+class StiffnessTable:
+    """A complex dynamic stiffness K*(f) at one excitation amplitude, SI, frequencies ascending."""
+
+    path: str
+    amplitude_pp_m: float
+    freq_hz: tuple[float, ...]
+    stiffness_N_per_m: tuple[complex, ...]
+
+
+class StiffnessTableMountSpec(_Frozen):
+    """A mount known only by its blocked dynamic stiffness table (the direct-inversion method).
+
+    ``table`` is a CSV with columns ``freq_hz, amplitude_pp_mm, re_N_per_m, im_N_per_m`` (a path
+    relative to the mount file); the rows at ``amplitude_pp`` (peak-to-peak) are used and
+    interpolated linearly in frequency. ``stiffness_table`` is filled in by :func:`load_mount`.
+    """
+
+    type: Literal["dynamic_stiffness_table"]
+    name: str
+    source: str = ""
+    table: str
+    amplitude_pp: PositiveLength_m
+    stiffness_table: StiffnessTable | None = None
+
+
+NonNegativeMass_kg = Annotated[float, _quantity("mass"), AfterValidator(_non_negative)]
+Area_m2 = Annotated[float, _quantity("area"), AfterValidator(_positive)]
+Pressure_Pa = Annotated[float, _quantity("pressure")]
+Compliance_m5_per_N = Annotated[float, _quantity("compliance"), AfterValidator(_positive)]
+Inertance_kg_per_m4 = Annotated[float, _quantity("inertance"), AfterValidator(_positive)]
+Resistance_Pa_s_per_m3 = Annotated[float, _quantity("resistance"), AfterValidator(_non_negative)]
+TurbulentResistance = Annotated[float, _quantity("turbulent_resistance"), AfterValidator(_non_negative)]
+
+
+def _at_least_one(value: float) -> float:
+    if not value >= 1.0:
+        raise ValueError(f"must be at least 1, got {value:g}")
+    return value
+
+
+class FluidMountSpec(_Frozen):
+    """The non-linear fluid model of a hydraulic mount, Eqs. (1)-(6) and Fig. 5, in SI.
+
+    Rubber path k_r, b_r (and its mass m_r); piston area A_r; top chamber compliance C_1, which
+    grows by ``vacuum_compliance_ratio`` below ``vacuum_pressure`` (the multi-staged C_1(p_1));
+    bottom chamber compliance C_2; inertia track inertance I_i and resistance
+    R_i(q) = R_i0 + R_i1 |q|; decoupler inertance I_d, resistance R_d(q) = R_d0 + R_d1 |q|, area A_d
+    and gap l_g. ``decoupler: fixed`` closes the decoupler for good (the variant of Fig. 10).
+    """
+
+    type: Literal["fluid"]
+    name: str
+    source: str = ""
+    decoupler: Literal["free", "fixed"] = "free"
+    k_r: Stiffness_N_per_m
+    b_r: Damping_Ns_per_m
+    m_r: NonNegativeMass_kg
+    piston_area: Area_m2
+    top_compliance: Compliance_m5_per_N
+    vacuum_pressure: Pressure_Pa
+    vacuum_compliance_ratio: Annotated[float, _quantity("dimensionless"), AfterValidator(_at_least_one)]
+    bottom_compliance: Compliance_m5_per_N
+    track_inertance: Inertance_kg_per_m4
+    track_resistance: Resistance_Pa_s_per_m3
+    track_turbulent_resistance: TurbulentResistance
+    decoupler_inertance: Inertance_kg_per_m4
+    decoupler_resistance: Resistance_Pa_s_per_m3
+    decoupler_turbulent_resistance: TurbulentResistance
+    decoupler_area: Area_m2
+    decoupler_gap: PositiveLength_m
+
+
+class ApproximateMountSpec(_Frozen):
+    """The approximate clearance model, Eqs. (7)-(12) and Fig. 6. It has no parameters of its own:
+    ``fluid_model`` names a fluid mount file whose physical parameters give the effective ones
+    through Table 5 (never typed twice); ``b_de_scale`` multiplies b_de (the limit b_de -> infinity
+    is the quasi-linear model)."""
+
+    type: Literal["approximate"]
+    name: str
+    source: str = ""
+    fluid_model: str
+    b_de_scale: Annotated[float, _quantity("dimensionless"), AfterValidator(_positive)] = 1.0
+    # How b_ie follows the fluid model's R_i(q) = R_i0 + R_i1 |q| (paper_notes.md, A13):
+    # "describing_function": one constant at the nominal amplitude X (the paper's reading);
+    # "flow_dependent": the same law, b_ie = A_r^2 (R_i0 + R_i1 A_r |x_ie'|).
+    track_resistance: Literal["describing_function", "flow_dependent"] = "describing_function"
+    fluid: FluidMountSpec | None = None
+
+
+def uses_nominal_amplitude(spec) -> bool:
+    """Whether the mount's b_ie is one constant evaluated at a nominal amplitude: an approximate mount
+    with a describing-function b_ie (paper_notes.md, A13, A18); no other mount takes one."""
+    return isinstance(spec, ApproximateMountSpec) and spec.track_resistance == "describing_function"
+
+
+class HydraulicBushingSpec(_Frozen):
+    """A hydraulic bushing with a long and a short flow passage in parallel (no decoupler), in SI:
+    :mod:`hydromount.mounts.bushing`.
+
+    Rubber path k_r, b_r (and the mass m_r riding on the inner sleeve); effective pumping area A_r
+    (the sleeve squeezes chamber 1 and opens chamber 2 by A_r x); chamber compliances C_1, C_2; each
+    passage's inertance I and resistance R(q) = R_0 + R_1 |q|.
+    """
+
+    type: Literal["hydraulic_bushing"]
+    name: str
+    source: str = ""
+    k_r: Stiffness_N_per_m
+    b_r: Damping_Ns_per_m
+    m_r: NonNegativeMass_kg
+    piston_area: Area_m2
+    chamber_1_compliance: Compliance_m5_per_N
+    chamber_2_compliance: Compliance_m5_per_N
+    long_inertance: Inertance_kg_per_m4
+    long_resistance: Resistance_Pa_s_per_m3
+    long_turbulent_resistance: TurbulentResistance
+    short_inertance: Inertance_kg_per_m4
+    short_resistance: Resistance_Pa_s_per_m3
+    short_turbulent_resistance: TurbulentResistance
+
+
+MOUNT_SPEC_BY_TYPE: dict[str, type[_Frozen]] = {
+    "rubber": RubberMountSpec,
+    "quasi_linear": QuasiLinearMountSpec,
+    "dynamic_stiffness_table": StiffnessTableMountSpec,
+    "fluid": FluidMountSpec,
+    "approximate": ApproximateMountSpec,
+    "hydraulic_bushing": HydraulicBushingSpec,
+}
+
+MountSpec = (
+    RubberMountSpec
+    | QuasiLinearMountSpec
+    | StiffnessTableMountSpec
+    | FluidMountSpec
+    | ApproximateMountSpec
+    | HydraulicBushingSpec
+)
+
+STIFFNESS_TABLE_COLUMNS = ("freq_hz", "amplitude_pp_mm", "re_N_per_m", "im_N_per_m")
