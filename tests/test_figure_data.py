@@ -223,7 +223,7 @@ def test_mode_shape_figure_draws_the_mode_shapes(built):
     for line, key in lines:
         row = shapes[(shapes["mode"] == key["mode"]) & (shapes["dof"] == key["dof"])].iloc[0]
         # drawn displaced by the real part of the shape, scaled by _MODE_SCALE
-        _close(line.get_ydata(), [row["level"] + plots._MODE_SCALE * row["re"]], f"Fig. 3 {key}")
+        _close(line.get_ydata(), [row["level"] + plots.modes._MODE_SCALE * row["re"]], f"Fig. 3 {key}")
     _check_style(fig)
     labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert labels[:2] == ["at rest", "mode shape (real part)"]
