@@ -28,6 +28,7 @@ import pandas as pd
 
 from hydromount.params import load_mount
 from hydromount.studies.nonlinear_mounts import stiffness_sweep
+from hydromount.studies.responses import frequency_grid
 
 REPO = Path(__file__).resolve().parents[3]
 
@@ -36,6 +37,26 @@ def _sweep(spec, freq_hz, amplitudes_pp_m, solver: str, label: str = "") -> tupl
     start = time.perf_counter()
     table = stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label or spec.type, solver)
     return table, time.perf_counter() - start
+
+
+def fig8_benchmark_cases(config: dict, amplitudes_pp_mm=None, freq_step_hz=None):
+    """The Fig. 8 grid of the pipeline config: (mount files by kind, the cases of :func:`grid_benchmark`,
+    frequencies [Hz], amplitudes [m p-p]); ``amplitudes_pp_mm`` and ``freq_step_hz`` replace the
+    config's. The cases: the fluid model, the approximate model and the fluid model with its decoupler
+    fixed, each by shooting, harmonic balance and the reference. A KeyError, TypeError or ValueError
+    for a config without them."""
+    grid = config["fig8"]
+    mounts = {kind: Path(config["mounts"][kind]) for kind in ("fluid", "approximate")}
+    fluid = load_mount(mounts["fluid"])
+    solvers = ("shooting", "harmonic_balance", "reference")
+    cases = {
+        "fluid": (fluid, solvers),
+        "approximate": (load_mount(mounts["approximate"]), solvers),
+        "fluid_fixed": (fluid.model_copy(update={"decoupler": "fixed"}), solvers),
+    }
+    amplitudes = [a * 1e-3 for a in (amplitudes_pp_mm or grid["amplitudes_pp_mm"])]
+    freq_hz = frequency_grid(grid["freq_min_hz"], grid["freq_max_hz"], freq_step_hz or grid["freq_step_hz"])
+    return mounts, cases, freq_hz, amplitudes
 
 
 def grid_benchmark(

@@ -8,14 +8,10 @@ import pandas as pd
 
 from hydromount.analysis.estimation import PARAMETERS, fit_quasi_linear
 from hydromount.analysis.rig import RigResult, run_rig
-from hydromount.mounts.rig_models import rig_model
+from hydromount.errors import ParameterError, ParameterErrors
+from hydromount.mounts.rig_models import has_rig_model, rig_model
+from hydromount.studies.solvers import RIG_SOLVERS, WAVEFORM_SOLVERS
 
-RIG_SOLVERS = ("shooting", "reference", "harmonic_balance")
-"""Steady-state solvers on the rig: Newton shooting on the compiled integrator (fast), waiting for
-the transient to decay with scipy's Radau (the reference, the oracle of the tests), and harmonic
-balance (:mod:`hydromount.analysis.harmonic_balance`, one balance for every model: smooth for the
-fixed decoupler, with a dynamic Lagrangian contact at the stops for the clearance models), all through
-:mod:`hydromount.analysis.steady_state`."""
 HARMONIC_BALANCE_HARMONICS = 40
 """Harmonics of the balance in a sweep. At 3 mm, 15 Hz, where the vacuum stage's sharp knee is in
 every cycle, K* (magnitude and phase together) is within 0.15 % of shooting with 40, 0.55 % with 20
@@ -82,9 +78,12 @@ def _stiffness_columns(label: str, amplitude_pp_m: float, freq_hz: float, k: com
     }
 
 
-WAVEFORM_SOLVERS = ("shooting", "reference")
-"""Steady states for the waveforms: shooting on the compiled integrator, or the reference (Radau,
-waiting for the transient to decay; tests/test_fast_solvers.py holds the two together)."""
+def check_waveform_mount(spec, mount_file) -> None:
+    """Waveforms are a non-linear mount's (one with a rig model); any other is a :class:`ParameterErrors`
+    on the file's ``type``."""
+    if not has_rig_model(spec):
+        problem = f"waveforms need a non-linear mount (fluid or approximate, or a hydraulic bushing), got {spec.type!r}"
+        raise ParameterErrors([ParameterError(mount_file, "type", problem)])
 
 
 def steady_waveform(model, freq_hz: float, amplitude_pp_m: float, solver: str = "shooting") -> RigResult:

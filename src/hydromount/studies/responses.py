@@ -13,6 +13,7 @@ from hydromount.analysis.frf import frf, to_db
 from hydromount.analysis.spectra import amplitude_spectrum
 from hydromount.analysis.stiffness import blocked_dynamic_stiffness, magnitude_and_loss_angle
 from hydromount.analysis.transient import HarmonicForce, exact_response
+from hydromount.errors import ParameterError, ParameterErrors, UsageError
 from hydromount.model import load_network
 from hydromount.mounts import mount_from_spec
 from hydromount.params import load_mount
@@ -33,6 +34,42 @@ def frequency_grid(freq_min_hz: float, freq_max_hz: float, freq_step_hz: float) 
     if count > 1_000_000:
         raise ValueError(f"{count} frequencies is too many (limit 1e6)")
     return freq_min_hz + freq_step_hz * np.arange(count)
+
+
+def lumped_network(vehicle_file: Path | str, mount_file: Path | str):
+    """The assembled network, for the studies of a linear lumped model (modes, exact responses): a
+    dynamic-stiffness table (no modes or time response) or a non-linear mount (no modes, FRFs or exact
+    response) is a :class:`ParameterErrors` on the mount file's ``type``."""
+    network = load_network(vehicle_file, mount_file)
+    if network.complex_elements:
+        problem = "a dynamic-stiffness table has no modes or time response; use 'frf'"
+        raise ParameterErrors([ParameterError(mount_file, "type", problem)])
+    if network.clearance_elements:
+        problem = (
+            "a non-linear mount has no modes, FRFs or exact response; use 'vehicle' for its time response and spectra"
+        )
+        raise ParameterErrors([ParameterError(mount_file, "type", problem)])
+    return network
+
+
+def check_models(vehicle_file, mount_files: dict, dofs: list[str], freq_hz=None, what: str = "dofs") -> None:
+    """Every DOF of ``dofs`` exists in the model with each mount (else a :class:`UsageError` naming
+    ``what`` asked for them), and every dynamic-stiffness table covers the frequencies ``freq_hz``
+    (no extrapolation; else a :class:`ParameterErrors` on the mount file's ``table``)."""
+    for label, mount in mount_files.items():
+        network = load_network(vehicle_file, mount)
+        unknown = [d for d in dofs if d not in network.dof_names]
+        if unknown:
+            raise UsageError(
+                f"{what}: no DOF {', '.join(map(repr, unknown))} in the model with mount {label!r}; "
+                f"DOFs are: {', '.join(network.dof_names)}"
+            )
+        for element in network.complex_elements:
+            low, high = element.valid_range_hz
+            if freq_hz is not None and (freq_hz.min() < low - 1e-9 or freq_hz.max() > high + 1e-9):
+                asked = f"{freq_hz.min():g}-{freq_hz.max():g} Hz"
+                problem = f"covers {low:g}-{high:g} Hz, asked for {asked} (no extrapolation)"
+                raise ParameterErrors([ParameterError(mount, "table", problem)])
 
 
 def frf_table(
@@ -86,6 +123,12 @@ class SpectrumSettings:
             raise ValueError(f"the record has {count} samples; it needs 2 to {self.MAX_SAMPLES:.0e}")
         return np.arange(count) / self.sample_rate_hz
 
+    def check_force(self, force: HarmonicForce) -> None:
+        """The force's frequency is below the record's Nyquist frequency (else a ValueError)."""
+        nyquist_hz = self.sample_rate_hz / 2
+        if force.freq_hz >= nyquist_hz:
+            raise ValueError(f"{force.freq_hz:g} is above the Nyquist frequency {nyquist_hz:g}")
+
 
 def displacement_spectra(
     vehicle_file: Path | str, mount_files: dict[str, Path | str], force: HarmonicForce, settings: SpectrumSettings
@@ -109,6 +152,12 @@ def displacement_spectra(
                 )
             )
     return pd.concat(frames, ignore_index=True)
+
+
+def check_not_a_table(spec, mount_file: Path | str) -> None:
+    """A dynamic-stiffness table mount already is its K*: a :class:`ParameterErrors` on its ``type``."""
+    if spec.type == "dynamic_stiffness_table":
+        raise ParameterErrors([ParameterError(mount_file, "type", "already a dynamic-stiffness table")])
 
 
 def stiffness_table(mount_file: Path | str, freq_hz: np.ndarray, amplitudes_pp_mm: list[float]) -> pd.DataFrame:

@@ -13,10 +13,19 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
+from hydromount.errors import ParameterError, ParameterErrors
 from hydromount.mounts import RubberMount
 from hydromount.network import assemble
-from hydromount.params import RubberMountSpec, VehicleSpec
+from hydromount.params import RubberMountSpec, VehicleSpec, load_mount
 from hydromount.studies.modal_tables import modal_table
+
+
+def load_rubber_mount(path) -> RubberMountSpec:
+    """The rubber mount whose b_r is inferred (another type is a :class:`ParameterErrors`)."""
+    mount = load_mount(path)
+    if mount.type != "rubber":
+        raise ParameterErrors([ParameterError(path, "type", f"expected a rubber mount, got {mount.type!r}")])
+    return mount
 
 
 def _zeta_errors(vehicle: VehicleSpec, mount: RubberMountSpec, b_r: float, paper_modes: list[dict]) -> dict:

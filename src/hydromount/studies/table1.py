@@ -6,7 +6,17 @@ from pathlib import Path
 
 import pandas as pd
 
+from hydromount.errors import ParameterError, ParameterErrors
 from hydromount.model import load_network
+from hydromount.params import load_mount
+
+
+def check_mount_kind(kind: str, mount_file: Path | str) -> None:
+    """The mount file given as the ``kind`` model is of that type (else a :class:`ParameterErrors`)."""
+    actual = load_mount(mount_file).type
+    if actual != kind:
+        problem = f"is {actual!r}, but it was given as the {kind!r} model"
+        raise ParameterErrors([ParameterError(mount_file, "type", problem)])
 
 
 def table1_models(paper_rows: list[dict], vehicle_file: Path | str, mount_files: dict[str, Path | str]) -> pd.DataFrame:

@@ -18,10 +18,11 @@ from hydromount.analysis.frf import receptance, to_db
 from hydromount.analysis.spectra import amplitude_spectrum
 from hydromount.analysis.transient import HarmonicForce
 from hydromount.analysis.vehicle_time import VehicleTimeResponse, time_response
+from hydromount.errors import ParameterError, ParameterErrors
 from hydromount.mounts import mount_from_spec
 from hydromount.mounts.nonlinear import LinearisedMount
 from hydromount.network import Network, assemble
-from hydromount.params import ApproximateMountSpec, FluidMountSpec, load_mount, load_vehicle
+from hydromount.params import ApproximateMountSpec, FluidMountSpec, load_mount, load_vehicle, uses_nominal_amplitude
 from hydromount.studies.responses import SpectrumSettings
 
 QUANTITIES = {
@@ -63,6 +64,25 @@ class MountVariant:
         return spec.model_copy(update={"fluid": fluid}) if isinstance(spec, ApproximateMountSpec) else fluid
 
 
+def check_vehicle_mount(spec, mount_file: Path | str) -> None:
+    """A dynamic-stiffness table (K* in frequency only) has no time response: a :class:`ParameterErrors`
+    on the mount file's ``type``."""
+    if spec.type == "dynamic_stiffness_table":
+        raise ParameterErrors([ParameterError(mount_file, "type", "a dynamic-stiffness table has no time response")])
+
+
+def check_harmonic_record(settings: SpectrumSettings, force: HarmonicForce, periods: int) -> None:
+    """The record holds the ``periods`` whole forcing periods :func:`steady_harmonics` reads, each a
+    whole number of samples (else a ValueError), checked before the run."""
+    count = int(round(settings.duration_s * force.freq_hz))
+    per_period = settings.sample_rate_hz / force.freq_hz
+    if count < periods or abs(per_period - round(per_period)) > 1e-9:
+        raise ValueError(
+            f"the steady-state harmonics need at least {periods} whole periods in the record and a whole number "
+            f"of samples per period; got {count} periods of {per_period:g} samples"
+        )
+
+
 def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce) -> float:
     """The mount's steady deflection [m, p-p] at the forcing frequency, for an approximate model whose
     describing-function b_ie depends on it (paper_notes.md, A18): the fixed point X = G(X), G(X) the
@@ -71,7 +91,7 @@ def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce) -> float:
     [0, G(0)], found by bracketing; 0 for a mount whose b_ie does not depend on a nominal amplitude."""
     from scipy.optimize import brentq
 
-    if not isinstance(spec, ApproximateMountSpec) or spec.track_resistance == "flow_dependent":
+    if not uses_nominal_amplitude(spec):
         return 0.0
     mount = mount_from_spec(spec)
     slot = vehicle.mount_slot
