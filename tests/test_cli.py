@@ -26,6 +26,33 @@ def test_help_on_every_subcommand(command, capsys):
     assert "usage: hydromount" in capsys.readouterr().out
 
 
+def _option(command: str, dest: str):
+    subparser = build_parser()._subparsers._group_actions[0].choices[command]
+    return next(action for action in subparser._actions if action.dest == dest)
+
+
+def test_solver_choices_are_the_studies_lists():
+    """Each --solver lists the solvers of the study it runs, from the one list of each."""
+    from hydromount.analysis.vehicle_time import SOLVERS
+    from hydromount.studies.nonlinear_mounts import RIG_SOLVERS, WAVEFORM_SOLVERS
+
+    assert tuple(_option("stiffness", "solver").choices) == RIG_SOLVERS
+    assert tuple(_option("waveform", "solver").choices) == WAVEFORM_SOLVERS
+    assert tuple(_option("vehicle", "solver").choices) == SOLVERS
+
+
+def test_a_repeated_option_replaces_its_default():
+    """--amplitude-pp-mm and --pair: the default when absent, only the values given otherwise."""
+    parse = build_parser().parse_args
+    stiffness = ["stiffness", "--mount", "m.yaml", "--out", "k.csv"]
+    assert parse(stiffness).amplitude_pp_mm == [2.0]
+    assert parse([*stiffness, "--amplitude-pp-mm", "1", "--amplitude-pp-mm", "3"]).amplitude_pp_mm == [1.0, 3.0]
+    frf = ["frf", "--vehicle", "v.yaml", "--mount", "a=m.yaml", "--out", "f.csv"]
+    assert parse(frf).pair == ["engine:engine"]
+    assert parse([*frf, "--pair", "engine:front_body"]).pair == ["engine:front_body"]
+    assert parse(frf).pair == ["engine:engine"]  # the default itself is never changed
+
+
 def test_installed_console_script_runs():
     script = Path(sys.executable).parent / "hydromount"
     assert script.is_file(), "the project is not installed (make install)"

@@ -1,4 +1,4 @@
-"""``hydromount sweep ...``: plan, run one chunk, gather, run all, report progress, draw figures.
+"""Sweep commands, ``hydromount sweep ...``: plan, run one chunk, gather, run all, report progress, draw figures.
 
 A failed point makes ``sweep chunk`` exit with status 1 (the computation failed) after naming every
 failed point on stderr; a bad sweep file exits with 2, as every bad input does.
@@ -185,3 +185,6 @@ def add_commands(sub) -> None:
         "--status-check-s", type=int, default=2, help="seconds before the executor's first sacct query (default: 2)"
     )
     p.add_argument("--out", help="also write the table to this CSV")
+
+
+COMMANDS = {"sweep": add_commands}

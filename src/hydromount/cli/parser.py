@@ -1,0 +1,94 @@
+"""The ``hydromount`` parser, built from each command module's subcommands, and :func:`main`."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from hydromount.cli import modal, replication, rig, sweeps, vehicle
+from hydromount.cli.common import EXIT_BAD_INPUT
+from hydromount.errors import ParameterErrors, UsageError
+
+THEN = "--then"
+"""Separates commands run one after the other in one process: ``hydromount A ... --then B ...`` is
+``hydromount A ... && hydromount B ...`` without starting Python, numpy and pandas again (0.4-0.8 s
+a command; the pipeline's rules that make several files use it)."""
+
+SUBCOMMANDS = (
+    "modal",
+    "check",
+    "table1",
+    "rubber-damping",
+    "modeshape-figure",
+    "stiffness",
+    "concat",
+    "waveform",
+    "estimate",
+    "plot-stiffness",
+    "plot-waveforms",
+    "frf",
+    "spectra",
+    "vehicle",
+    "plot-frf",
+    "plot-spectra",
+    "plot-vehicle",
+    "plot-transmitted-force",
+    "bench",
+    "replicate",
+    "sweep",
+)
+"""The subcommands in the order ``hydromount --help`` lists them."""
+ADD_COMMAND = {**modal.COMMANDS, **rig.COMMANDS, **vehicle.COMMANDS, **replication.COMMANDS, **sweeps.COMMANDS}
+"""Each subcommand's function that adds its parser, from the module of its group."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="hydromount",
+        description="Half-vehicle with rubber and hydraulic engine mounts (He & Singh, SAE 2007).",
+        epilog=f"Several commands can run in one process, one after the other: "
+        f"hydromount COMMAND ... {THEN} COMMAND ...",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in SUBCOMMANDS:
+        ADD_COMMAND[name](sub)
+    return parser
+
+
+def split_commands(argv: list[str]) -> list[list[str]]:
+    """``argv`` cut at every ``--then`` into the arguments of each command."""
+    commands = [[]]
+    for token in argv:
+        if token == THEN:
+            commands.append([])
+        else:
+            commands[-1].append(token)
+    return commands
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run one command, or several separated by ``--then``: all are parsed first (a usage error in
+    any runs none), then run in order; the first that fails stops the rest, with its exit status
+    (what the earlier ones wrote stays, as with ``&&``)."""
+    commands = split_commands(list(sys.argv[1:] if argv is None else argv))
+    if len(commands) > 1 and any(not command for command in commands):
+        build_parser().error(f"{THEN} must separate two commands")
+    parsed = [build_parser().parse_args(command) for command in commands]
+    for args in parsed:
+        status = _run(args)
+        if status:
+            return status
+    return 0
+
+
+def _run(args) -> int:
+    try:
+        args.run(args)
+    except ParameterErrors as exc:
+        for error in exc.errors:
+            print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except UsageError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0

@@ -1,0 +1,165 @@
+"""Replication and bench commands: the paper-vs-replication table, the solvers' benchmark, and
+stacking result tables."""
+
+from __future__ import annotations
+
+from hydromount.cli.common import column_value, csv_output, key_value, paper_option, read_csv
+from hydromount.errors import UsageError
+
+
+def cmd_concat(args) -> None:
+    import pandas as pd
+
+    from hydromount.io import write_csv
+
+    tables = [read_csv(path) for path in args.tables]
+    columns = [list(t.columns) for t in tables]
+    if any(c != columns[0] for c in columns):
+        raise UsageError(f"{', '.join(args.tables)}: columns differ between the tables")
+    table = pd.concat(tables, ignore_index=True)
+    for column, value in args.where:
+        if column not in table.columns:
+            raise UsageError(f"--where {column}=...: no such column; columns are: {', '.join(table.columns)}")
+        as_text = table[column].astype(str)
+        keep = as_text == value
+        try:  # 10 matches 10.0 in a numeric column
+            number = float(value)
+        except ValueError:
+            number = None  # then no row's number can match it (and parsing the column is skipped)
+        if number is not None:
+            keep |= pd.to_numeric(table[column], errors="coerce") == number
+        if not keep.any():
+            present = ", ".join(sorted(set(as_text))[:12])
+            raise UsageError(f"--where {column}={value}: no row has it; values of {column} include: {present}")
+        table = table[keep]
+    write_csv(table, args.out)
+
+
+def cmd_bench(args) -> None:
+    import pandas as pd
+
+    from hydromount.io import write_csv
+    from hydromount.studies.bench import fig8_benchmark_cases, grid_benchmark, pipeline_benchmark, scaling_benchmark
+    from hydromount.yaml_files import read_yaml_mapping
+
+    config = read_yaml_mapping(args.config)
+    try:
+        mounts, cases, freq_hz, amplitudes = fig8_benchmark_cases(config, args.amplitude_pp_mm, args.freq_step_hz)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise UsageError(f"{args.config}: fig8/mounts: {exc}") from None
+    pd.set_option("display.width", 160)
+    print(f"Fig. 8 grid: {len(amplitudes)} amplitudes x {len(freq_hz)} frequencies per model")
+    tables = {"grid": grid_benchmark(cases, freq_hz, amplitudes)}
+    print(tables["grid"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    paper = tables["grid"][tables["grid"]["model"].isin(["fluid", "approximate"])]
+    fast = paper[paper["solver"] != "reference"]
+    best = fast.groupby("solver")["ratio_to_reference"].min()
+    print(
+        f"Fig. 8 models: the fastest path, {best.idxmax()}, is {best.max():.0f} times faster than the reference "
+        "per point on the slower of the two models"
+    )
+    print("cost of the fastest path against the number of points (fluid, 2 mm p-p):")
+    tables["scaling"] = scaling_benchmark(mounts["fluid"])
+    print(tables["scaling"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if args.pipeline:
+        print("whole pipeline (snakemake --forceall, fresh copy):")
+        tables["pipeline"] = pipeline_benchmark(args.cores)
+        print(tables["pipeline"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if args.out:
+        write_csv(pd.concat([t.assign(benchmark=name) for name, t in tables.items()], ignore_index=True), args.out)
+
+
+def cmd_replicate(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.paper import paper_results, paper_study
+    from hydromount.replication import REQUIRED_COLUMNS, ROW_BUILDERS, build_replication
+    from hydromount.yaml_files import read_yaml_mapping
+
+    results = {}
+    for name, path in args.result:
+        if name not in REQUIRED_COLUMNS:
+            raise UsageError(f"--result {name}=...: unknown study; studies are: {', '.join(REQUIRED_COLUMNS)}")
+        results[name] = read_csv(path, REQUIRED_COLUMNS[name], f"the {name} table")
+    for study, (_, needs) in ROW_BUILDERS.items():
+        if all(name in results for name in needs):
+            paper_study(study, args.paper)  # the paper file must hold every study compared
+    notes = read_yaml_mapping(args.notes) if args.notes else {}
+    try:
+        table = build_replication(paper_results(args.paper), results, notes)
+    except (KeyError, ValueError) as exc:
+        files = ", ".join(path for _, path in args.result)
+        raise UsageError(f"{files}: a claim cannot be read off these tables: {exc}") from None
+    write_csv(table, args.out)
+
+
+# ---- parsers --------------------------------------------------------------------------------------
+
+
+def add_concat(sub) -> None:
+    p = sub.add_parser(
+        "concat",
+        help="stack result tables with the same columns into one CSV",
+        description="Concatenate CSV tables that have identical columns (e.g. per-amplitude sweeps).",
+    )
+    p.add_argument("tables", nargs="+", help="CSV tables")
+    p.add_argument(
+        "--where",
+        action="append",
+        type=column_value,
+        default=[],
+        metavar="COLUMN=VALUE",
+        help="keep only the rows whose COLUMN equals VALUE; repeatable (all must hold)",
+    )
+    csv_output(p)
+    p.set_defaults(run=cmd_concat)
+
+
+def add_bench(sub) -> None:
+    p = sub.add_parser(
+        "bench",
+        help="time the fast steady-state solvers against the reference (ratios measured in one run)",
+        description="Sweep the Fig. 8 grid (fluid and approximate model) with the reference and the fast "
+        "solvers and print seconds per point, the ratio to the reference and the largest deviation from it; "
+        "the fast path's cost for 50, 200 and 800 points; and, with --pipeline, the whole pipeline "
+        "(snakemake --forceall in a copy of the repository) with the fast and with the reference solvers.",
+    )
+    p.add_argument("--config", default="config/config.yaml", help="pipeline config (default: %(default)s)")
+    p.add_argument("--amplitude-pp-mm", type=float, action="append", help="amplitudes (default: the config's)")
+    p.add_argument("--freq-step-hz", type=float, help="frequency step (default: the config's)")
+    p.add_argument("--pipeline", action="store_true", help="also time the whole pipeline both ways (slow)")
+    p.add_argument("--cores", type=int, default=2, help="cores for the pipeline runs (default: %(default)s)")
+    p.add_argument("--out", help="also write every table to this CSV")
+    p.set_defaults(run=cmd_bench)
+
+
+def add_replicate(sub) -> None:
+    from hydromount.paper import REPLICATION_NOTES_FILE
+
+    p = sub.add_parser(
+        "replicate",
+        help="paper vs replication table",
+        description="Compare every printed number with the replicated one.",
+    )
+    paper_option(p)
+    p.add_argument(
+        "--result",
+        action="append",
+        type=key_value,
+        default=[],
+        metavar="STUDY=CSV",
+        help="a result table, by study name (e.g. table3_modes_rubber=results/...csv); repeatable",
+    )
+    p.add_argument(
+        "--notes",
+        default=str(REPLICATION_NOTES_FILE),
+        help="our explanations of differences, by quantity (default: %(default)s; '' for none)",
+    )
+    csv_output(p)
+    p.set_defaults(run=cmd_replicate)
+
+
+COMMANDS = {
+    "concat": add_concat,
+    "bench": add_bench,
+    "replicate": add_replicate,
+}
