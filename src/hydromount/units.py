@@ -23,6 +23,7 @@ SI_UNIT_OF_DIMENSION = {
     "force": "N",
     "area": "m**2",
     "pressure": "Pa",
+    "volume": "m**3",
     # Fluid-model quantities (Eqs. 1-6): compliance C [m^5/N], inertance I [kg/m^4], laminar
     # resistance R [Pa s/m^3] and the coefficient of a turbulent resistance R1 |q| [Pa s^2/m^6].
     "compliance": "m**5/N",

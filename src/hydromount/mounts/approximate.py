@@ -53,17 +53,16 @@ from hydromount.mounts.clearance import (
     parameter_vector_of,
 )
 from hydromount.mounts.flow_passage import describing_resistance, passage_resistance
-from hydromount.mounts.two_stage_chamber import STAGE_BLEND_PA, stage_energy_integral, stage_factor, stage_integral
+from hydromount.mounts.top_chamber import STAGE_BLEND_PA, TopChamber, chamber_compliance
 from hydromount.params import FluidMountSpec
 
 PARAMETERS = (
     "k_r", "b_r", "k_1", "k_2", "m_ie", "m_de", "b_ie", "b_de", "l_ge", "f1_vacuum", "vacuum_ratio", "f1_blend",
-    "b_ie_per_speed",
+    "b_ie_per_speed", "gas_stroke", "f1_gas_offset",
 )  # fmt: skip
 """The parameter vector's entries (SI, those of :class:`EffectiveParameters`), in order."""
-(K_R, B_R, K_1, K_2, M_IE, M_DE, B_IE, B_DE, L_GE, F1_VACUUM, VACUUM_RATIO, F1_BLEND, B_IE_PER_SPEED) = range(
-    len(PARAMETERS)
-)
+(K_R, B_R, K_1, K_2, M_IE, M_DE, B_IE, B_DE, L_GE, F1_VACUUM, VACUUM_RATIO, F1_BLEND, B_IE_PER_SPEED, GAS_STROKE,
+ F1_GAS_OFFSET) = range(len(PARAMETERS))  # fmt: skip
 X_IE, V_IE, X_DE, V_DE, F1, WORK, DISSIPATED = range(7)
 N_STATES, GAP_STATE = 7, X_DE
 NO_VACUUM_STAGE_N = -1e300
@@ -94,6 +93,26 @@ class EffectiveParameters:
     """Width [N] of the smooth blend between the stages (A_r times the fluid model's 5 kPa)."""
     b_ie_per_speed: float = 0.0
     """With a flow-dependent track: b_ie = b_ie + b_ie_per_speed |x_ie'| [N s^2/m^2] (0: constant)."""
+    piston_area: float = float("nan")
+    """A_r [m^2]: F_1 / A_r is the top chamber's gauge pressure (reports only; not in the law)."""
+    ambient_pressure: float = 101.325e3
+    """Absolute [Pa]: the gauge pressures' zero (reports only)."""
+    gas_stroke: float = 0.0
+    """The fluid model's free gas in the top chamber over A_r [m] (0: none, no cavitation bound)."""
+    f1_gas_offset: float = 1.0
+    """A_r (p_ambient - p_vapour) [N]: F_1 cannot fall to -f1_gas_offset while there is gas."""
+
+    @property
+    def top_chamber(self) -> TopChamber:
+        """The two-stage, gas-bounded top chamber in effective form: s = F_1 [N], c = 1 / k_1(F_1) [m/N]."""
+        return TopChamber(
+            compliance=1.0 / self.k_1,
+            ratio=self.vacuum_ratio,
+            threshold=self.f1_vacuum,
+            blend=self.f1_blend,
+            gas=self.gas_stroke,
+            offset=self.f1_gas_offset,
+        )
 
 
 def effective_parameters(
@@ -119,6 +138,10 @@ def effective_parameters(
         f1_vacuum=fluid.piston_area * fluid.vacuum_pressure,
         vacuum_ratio=fluid.vacuum_compliance_ratio,
         f1_blend=fluid.piston_area * STAGE_BLEND_PA,
+        piston_area=fluid.piston_area,
+        ambient_pressure=fluid.ambient_pressure,
+        gas_stroke=fluid.free_gas_volume / fluid.piston_area,
+        f1_gas_offset=fluid.piston_area * (fluid.ambient_pressure - fluid.vapour_pressure),
     )
 
 
@@ -133,8 +156,12 @@ def parameter_vector(parameters: EffectiveParameters) -> np.ndarray:
 
 @_kernel
 def top_stiffness(p, f1):
-    """k_1(F_1) [N/m]: the two-stage top chamber of the fluid model, k_1 / ratio in the vacuum stage."""
-    return p[K_1] / stage_factor(f1, p[VACUUM_RATIO], p[F1_VACUUM], p[F1_BLEND])
+    """k_1(F_1) [N/m]: the top chamber of the fluid model, k_1 / ratio in the vacuum stage and softened
+    without bound by its free gas as F_1 nears A_r times the vapour pressure (gauge)."""
+    compliance = chamber_compliance(
+        f1, 1.0 / p[K_1], p[VACUUM_RATIO], p[F1_VACUUM], p[F1_BLEND], p[GAS_STROKE], p[F1_GAS_OFFSET]
+    )
+    return 1.0 / compliance
 
 
 @_kernel
@@ -296,8 +323,7 @@ class ApproximateMountModel(ClearanceModel):
 
     def _top_integral(self, f1):
         """G(F_1), the integral of dF / k_1(F) from 0 [m]."""
-        p = self.p
-        return stage_integral(f1, 1.0 / p.k_1, p.vacuum_ratio, p.f1_vacuum, p.f1_blend)
+        return self.p.top_chamber.volume(f1)
 
     def conserved(self, y: np.ndarray, x: float = 0.0) -> float:
         """G(F_1) + x_ie + x_de - x [m], which the equations conserve (the counterpart of the fluid
@@ -320,7 +346,7 @@ class ApproximateMountModel(ClearanceModel):
         (the integral of F_1 dF_1 / k_1(F_1)), k_2 and the kinetic energy of m_ie and m_de (whose
         velocity is x_ie' + x_de', Eq. 8b)."""
         p = self.p
-        top = float(stage_energy_integral(y[F1], 1.0 / p.k_1, p.vacuum_ratio, p.f1_vacuum, p.f1_blend))
+        top = float(p.top_chamber.energy(y[F1]))
         return (
             0.5 * p.k_r * x**2
             + top
@@ -335,7 +361,7 @@ class ApproximateMountModel(ClearanceModel):
         gradient = np.zeros_like(np.asarray(y, dtype=float))
         gradient[X_IE] = 1.0
         gradient[X_DE] = 1.0
-        gradient[F1] = stage_factor(y[F1], p.vacuum_ratio, p.f1_vacuum, p.f1_blend) / p.k_1
+        gradient[F1] = p.top_chamber.compliance_at(y[F1])
         return gradient
 
     def second_order_equation_scale(self, amplitude_m: float, omega: float) -> dict[int, float]:
@@ -344,6 +370,15 @@ class ApproximateMountModel(ClearanceModel):
         p = self.p
         force = p.k_1 * amplitude_m
         return {X_IE: force / (p.m_ie + p.m_de), X_DE: force}
+
+    def absolute_pressures(self, states: np.ndarray) -> np.ndarray | None:
+        """The chambers' absolute pressures F_1 / A_r, F_2 / A_r plus ambient [Pa], (samples, 2) (None
+        without A_r)."""
+        if not np.isfinite(self.p.piston_area):
+            return None
+        columns = np.ascontiguousarray(np.asarray(states, dtype=float).T)
+        forces = np.stack([states[:, F1], bottom_force(self.parameters, columns)], axis=1)
+        return forces / self.p.piston_area + self.p.ambient_pressure
 
     def chamber_signals(self, states: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         """The chambers' waveforms a figure shows (Fig. 7b), {(quantity, unit): values}: the elastic

@@ -16,7 +16,8 @@ releasing it when that force changes sign is consistent with the free dynamics. 
 stops the decoupler flow (plastic impact): the kinetic energy I_d q_d^2 / 2 is lost. A fixed
 decoupler is a plate that never leaves its closed position.
 
-C_1(p_1) is the two-stage chamber of :mod:`hydromount.mounts.two_stage_chamber`;
+C_1(p_1) is the top chamber of :mod:`hydromount.mounts.top_chamber` (two stages, and the free gas
+that keeps the absolute pressure above the vapour pressure);
 R(q) = R_0 + R_1 |q| (laminar plus turbulent loss).
 
 The law is written once, as the compiled kernels below (``rhs``, ``transmitted_force``, ``gap``,
@@ -41,19 +42,19 @@ from hydromount.mounts.clearance import (
     parameter_vector_of,
 )
 from hydromount.mounts.flow_passage import passage_resistance
-from hydromount.mounts.two_stage_chamber import STAGE_BLEND_PA, stage_energy_integral, stage_factor, stage_integral
+from hydromount.mounts.top_chamber import STAGE_BLEND_PA, TopChamber, chamber_compliance
 from hydromount.params import FluidMountSpec
 
 PARAMETERS = (
     "k_r", "b_r", "piston_area", "top_compliance", "vacuum_pressure", "vacuum_compliance_ratio",
     "stage_blend", "bottom_compliance", "track_inertance", "track_resistance", "track_turbulent_resistance",
     "decoupler_inertance", "decoupler_resistance", "decoupler_turbulent_resistance", "decoupler_area",
-    "decoupler_gap", "fixed",
+    "decoupler_gap", "fixed", "free_gas_volume", "gas_pressure_offset",
 )  # fmt: skip
-"""The parameter vector's entries (SI; ``fixed`` is 1.0 for a fixed decoupler), in order."""
-(K_R, B_R, A_R, C_1, P_V, VACUUM_RATIO, BLEND, C_2, I_I, R_I0, R_I1, I_D, R_D0, R_D1, A_D, L_G, FIXED) = range(
-    len(PARAMETERS)
-)
+"""The parameter vector's entries (SI; ``fixed`` is 1.0 for a fixed decoupler; the gas's pressure
+offset is p_ambient - p_vapour), in order."""
+(K_R, B_R, A_R, C_1, P_V, VACUUM_RATIO, BLEND, C_2, I_I, R_I0, R_I1, I_D, R_D0, R_D1, A_D, L_G, FIXED, GAS,
+ GAS_OFFSET) = range(len(PARAMETERS))  # fmt: skip
 P1, P2, Q_I, Q_D, V_D, WORK, DISSIPATED = range(7)
 N_STATES, GAP_STATE = 7, V_D
 
@@ -64,7 +65,23 @@ _kernel = nb.njit(cache=True, inline="always")
 def parameter_vector(spec: FluidMountSpec) -> np.ndarray:
     """The kernels' parameter vector of a spec (SI), in the order of ``PARAMETERS``."""
     return parameter_vector_of(
-        PARAMETERS, spec, stage_blend=STAGE_BLEND_PA, fixed=1.0 if spec.decoupler == "fixed" else 0.0
+        PARAMETERS,
+        spec,
+        stage_blend=STAGE_BLEND_PA,
+        fixed=1.0 if spec.decoupler == "fixed" else 0.0,
+        gas_pressure_offset=spec.ambient_pressure - spec.vapour_pressure,
+    )
+
+
+def top_chamber(spec: FluidMountSpec) -> TopChamber:
+    """The top chamber's law of a spec, s = p_1 [Pa], c = C_1(p_1) [m^5/N]."""
+    return TopChamber(
+        compliance=spec.top_compliance,
+        ratio=spec.vacuum_compliance_ratio,
+        threshold=spec.vacuum_pressure,
+        blend=STAGE_BLEND_PA,
+        gas=spec.free_gas_volume,
+        offset=spec.ambient_pressure - spec.vapour_pressure,
     )
 
 
@@ -73,8 +90,9 @@ def parameter_vector(spec: FluidMountSpec) -> np.ndarray:
 
 @_kernel
 def top_compliance(p, p1):
-    """C_1(p_1) [m^5/N]: the vacuum stage softens the top chamber below p_v."""
-    return p[C_1] * stage_factor(p1, p[VACUUM_RATIO], p[P_V], p[BLEND])
+    """C_1(p_1) [m^5/N]: the vacuum stage softens the top chamber below p_v, and its free gas
+    without bound as p_1 nears the vapour pressure."""
+    return chamber_compliance(p1, p[C_1], p[VACUUM_RATIO], p[P_V], p[BLEND], p[GAS], p[GAS_OFFSET])
 
 
 @_kernel
@@ -159,6 +177,7 @@ class FluidMountModel(ClearanceModel):
     def __init__(self, spec: FluidMountSpec):
         self.spec = spec
         self.parameters = parameter_vector(spec)
+        self.chamber = top_chamber(spec)
         self.gap_length = spec.decoupler_gap
         self.gap_state_top = spec.decoupler_gap * spec.decoupler_area
         self.fixed = spec.decoupler == "fixed"
@@ -216,23 +235,19 @@ class FluidMountModel(ClearanceModel):
         """The chambers' volume balance V_1(p_1) + C_2 p_2 - A_r x [m^3] (V_1 the top chamber's volume
         change, the integral of C_1(p) dp), which Eqs. (2)-(3) conserve."""
         s = self.spec
-        top = stage_integral(y[P1], s.top_compliance, s.vacuum_compliance_ratio, s.vacuum_pressure, STAGE_BLEND_PA)
-        return top + s.bottom_compliance * y[P2] - s.piston_area * x
+        return self.chamber.volume(y[P1]) + s.bottom_compliance * y[P2] - s.piston_area * x
 
     def complete(self, y: np.ndarray, invariant: float, x: float = 0.0) -> np.ndarray:
         """``y`` with p_2 (the dependent state) set so that :meth:`conserved` equals ``invariant``."""
         s = self.spec
         y = np.array(y, dtype=float)
-        top = stage_integral(y[P1], s.top_compliance, s.vacuum_compliance_ratio, s.vacuum_pressure, STAGE_BLEND_PA)
-        y[P2] = (invariant + s.piston_area * x - top) / s.bottom_compliance
+        y[P2] = (invariant + s.piston_area * x - self.chamber.volume(y[P1])) / s.bottom_compliance
         return y
 
     def conserved_gradient(self, y: np.ndarray) -> np.ndarray:
         """d :meth:`conserved` / d y, state by state (``y`` (states, ...) ; zero rows for the others)."""
         gradient = np.zeros_like(np.asarray(y, dtype=float))
-        gradient[P1] = self.spec.top_compliance * stage_factor(
-            y[P1], self.spec.vacuum_compliance_ratio, self.spec.vacuum_pressure, STAGE_BLEND_PA
-        )
+        gradient[P1] = self.chamber.compliance_at(y[P1])
         gradient[P2] = self.spec.bottom_compliance
         return gradient
 
@@ -258,11 +273,10 @@ class FluidMountModel(ClearanceModel):
 
     def stored_energy(self, y: np.ndarray, x: float) -> float:
         """Energy [J] held by the mount at state ``y`` and compression ``x`` [m]: the rubber spring, the
-        chambers (top: the integral of p C_1(p) dp, which the vacuum stage makes non-quadratic) and the
+        chambers (top: the integral of p C_1(p) dp, which the vacuum stage and the gas make non-quadratic) and the
         fluid columns' kinetic energy."""
         s = self.spec
-        top = float(stage_energy_integral(y[P1], s.top_compliance, s.vacuum_compliance_ratio, s.vacuum_pressure,
-                                          STAGE_BLEND_PA))  # fmt: skip
+        top = float(self.chamber.energy(y[P1]))
         return (
             0.5 * s.k_r * x**2
             + top
@@ -273,6 +287,10 @@ class FluidMountModel(ClearanceModel):
 
     def chamber_pressures(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return y[..., P1], y[..., P2]
+
+    def absolute_pressures(self, states: np.ndarray) -> np.ndarray:
+        """p_1 and p_2 absolute [Pa], (samples, 2)."""
+        return states[:, [P1, P2]] + self.spec.ambient_pressure
 
     def chamber_signals(self, states: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         """The chambers' waveforms a figure shows (Fig. 7a), {(quantity, unit): values}: p_1, p_2 [kPa]

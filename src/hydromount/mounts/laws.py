@@ -31,7 +31,7 @@ from pathlib import Path
 
 from numba.extending import register_jitable
 
-from hydromount.mounts import approximate, bushing, flow_passage, fluid, two_stage_chamber
+from hydromount.mounts import approximate, bushing, flow_passage, fluid, top_chamber
 
 LAWS = ("fluid", "approximate", "bushing")
 """The laws by code: ``LAWS[code]`` is the name a model's ``law`` attribute gives."""
@@ -54,7 +54,7 @@ def compiled_form(model):
 
 def law_sources() -> list[Path]:
     """The source files whose code the functions below compile into their callers."""
-    modules = (*LAW_MODULES, two_stage_chamber, flow_passage)
+    modules = (*LAW_MODULES, top_chamber, flow_passage)
     return [Path(__file__), *(Path(m.__file__) for m in modules)]
 
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, model_validator
 
 from hydromount.units import UnitError, to_si
 
@@ -159,6 +159,8 @@ class StiffnessTableMountSpec(_Frozen):
 NonNegativeMass_kg = Annotated[float, _quantity("mass"), AfterValidator(_non_negative)]
 Area_m2 = Annotated[float, _quantity("area"), AfterValidator(_positive)]
 Pressure_Pa = Annotated[float, _quantity("pressure")]
+PositivePressure_Pa = Annotated[float, _quantity("pressure"), AfterValidator(_positive)]
+NonNegativeVolume_m3 = Annotated[float, _quantity("volume"), AfterValidator(_non_negative)]
 Compliance_m5_per_N = Annotated[float, _quantity("compliance"), AfterValidator(_positive)]
 Inertance_kg_per_m4 = Annotated[float, _quantity("inertance"), AfterValidator(_positive)]
 Resistance_Pa_s_per_m3 = Annotated[float, _quantity("resistance"), AfterValidator(_non_negative)]
@@ -179,6 +181,10 @@ class FluidMountSpec(_Frozen):
     bottom chamber compliance C_2; inertia track inertance I_i and resistance
     R_i(q) = R_i0 + R_i1 |q|; decoupler inertance I_d, resistance R_d(q) = R_d0 + R_d1 |q|, area A_d
     and gap l_g. ``decoupler: fixed`` closes the decoupler for good (the variant of Fig. 10).
+    Cavitation: ``free_gas_volume`` of gas in the top chamber at gauge 0 (with the fluid's
+    ``vapour_pressure``, absolute) keeps the absolute pressure above the vapour pressure
+    (:mod:`hydromount.mounts.top_chamber`); 0 leaves the pressure unbounded below. Pressures other
+    than ``vapour_pressure`` and ``ambient_pressure`` are gauge, relative to ``ambient_pressure``.
     """
 
     type: Literal["fluid"]
@@ -201,6 +207,18 @@ class FluidMountSpec(_Frozen):
     decoupler_turbulent_resistance: TurbulentResistance
     decoupler_area: Area_m2
     decoupler_gap: PositiveLength_m
+    free_gas_volume: NonNegativeVolume_m3 = 0.0
+    vapour_pressure: PositivePressure_Pa = 2.3e3
+    ambient_pressure: PositivePressure_Pa = 101.325e3
+
+    @model_validator(mode="after")
+    def _vapour_below_ambient(self):
+        if not self.vapour_pressure < self.ambient_pressure:
+            raise ValueError(
+                f"vapour_pressure ({self.vapour_pressure:g} Pa, absolute) must be below ambient_pressure "
+                f"({self.ambient_pressure:g} Pa): a fluid that boils at the ambient pressure fills no mount"
+            )
+        return self
 
 
 class ApproximateMountSpec(_Frozen):
@@ -251,6 +269,8 @@ class HydraulicBushingSpec(_Frozen):
     short_inertance: Inertance_kg_per_m4
     short_resistance: Resistance_Pa_s_per_m3
     short_turbulent_resistance: TurbulentResistance
+    ambient_pressure: PositivePressure_Pa = 101.325e3
+    """Absolute [Pa]: the gauge pressures' zero (the tables report the chambers' lowest absolute pressure)."""
 
 
 MOUNT_SPEC_BY_TYPE: dict[str, type[_Frozen]] = {

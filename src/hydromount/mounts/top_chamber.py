@@ -1,0 +1,158 @@
+"""The top chamber's law, the one statement of it for both models: two compliance stages
+(vacuum-induced asymmetry) and the free gas that bounds the pressure above the vapour pressure.
+
+The chamber's compliance c(s) has three parts (the fluid model: s = p_1 gauge [Pa], c = C_1(p_1)
+[m^5/N]; the approximate model states the same law in effective form, s = F_1 = A_r p_1 [N] and
+c = 1 / k_1(F_1) [m/N]):
+
+    c(s) = compliance (1 + (ratio - 1) w(s)) + gas offset / (s + offset)^2
+    w(s) = (1 - tanh((s - threshold) / blend)) / 2.
+
+- Two stages: the walls' compliance, ``ratio`` times softer below the stage pressure p_v (the paper's
+  multi-staged C_1(p_1)), blended smoothly over about +-5 kPa (``STAGE_BLEND_PA``) so that an
+  integrator sees a continuous right-hand side.
+- Cavitation: a little free gas in the chamber, ``gas`` [m^3] at gauge 0 (the approximate model:
+  gas / A_r [m]), isothermal, in bubbles that also hold the fluid's vapour. Its partial pressure is
+  the absolute pressure less the vapour pressure, s + ``offset`` with offset = p_ambient - p_vapour
+  (A_r times that in F_1), so by Boyle its volume is gas offset / (s + offset) and its compliance
+  the term above. The volume it can give grows without bound as p_1 falls to the vapour pressure, so
+  no finite stroke pulls the chamber to it: the absolute pressure stays above p_vapour > 0
+  (paper_notes.md, A24). gas = 0 is the law without the bound.
+
+:func:`vacuum_stage_weight` (w), :func:`stage_factor` and :func:`chamber_compliance` (c) are plain
+Python on scalars or numpy arrays and, through numba's ``register_jitable``, the same source inside
+the compiled law kernels: one statement for every path. :func:`chamber_volume` and
+:func:`chamber_energy` are its integrals in closed form (the chamber's volume change and its stored
+energy), for the conserved quantities and the energy balance. :class:`TopChamber` holds one
+chamber's six numbers for the Python side.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba.extending import register_jitable
+
+STAGE_BLEND_PA = 5e3
+"""Half-width of the blend between the stages [Pa] (paper_notes.md, A16)."""
+PARTIAL_PRESSURE_FLOOR = 1e-9
+"""The gas's partial pressure is floored at this share of ``offset`` where a state (a Newton trial, a
+balance's sample) puts the chamber at or below its vapour pressure, which no trajectory reaches:
+the compliance there stays finite and positive instead of dividing by zero."""
+
+
+@register_jitable
+def vacuum_stage_weight(value, threshold: float, blend: float):
+    """0 above ``threshold``, 1 below, blended smoothly over about +-``blend`` (same units): how far
+    the top chamber is in its vacuum stage (scalars or numpy arrays)."""
+    return 0.5 * (1.0 - np.tanh((value - threshold) / blend))
+
+
+@register_jitable
+def stage_factor(value, compliance_ratio: float, threshold: float, blend: float):
+    """1 + (ratio - 1) w(s) (scalars or numpy arrays): the walls' compliance over its upper stage's."""
+    return 1.0 + (compliance_ratio - 1.0) * vacuum_stage_weight(value, threshold, blend)
+
+
+@register_jitable
+def gas_partial_pressure(value, offset: float):
+    """s + offset, the free gas's partial pressure (absolute pressure less the vapour pressure, in the
+    units of s), floored at ``PARTIAL_PRESSURE_FLOOR`` offset (scalars or numpy arrays)."""
+    return np.maximum(value + offset, PARTIAL_PRESSURE_FLOOR * offset)
+
+
+@register_jitable
+def chamber_compliance(value, compliance: float, ratio: float, threshold: float, blend: float, gas: float,
+                       offset: float):  # fmt: skip
+    """c(s) (module docstring): C_1(p_1) [m^5/N], or 1 / k_1(F_1) [m/N] (scalars or numpy arrays)."""
+    partial = gas_partial_pressure(value, offset)
+    return compliance * stage_factor(value, ratio, threshold, blend) + gas * offset / (partial * partial)
+
+
+def _log_cosh(u):
+    """ln cosh u, without overflow."""
+    u = np.abs(u)
+    return u + np.log1p(np.exp(-2.0 * u)) - np.log(2.0)
+
+
+def _log_cosh_integral(u):
+    """The integral of ln cosh s from 0 to u: for u >= 0, u^2/2 - u ln 2 + (Li2(-e^{-2u}) + pi^2/12)/2,
+    since d/du Li2(-e^{-2u}) = 2 ln(1 + e^{-2u}); odd in u. (scipy's spence(z) is Li2(1 - z).)"""
+    from scipy.special import spence
+
+    a = np.abs(u)
+    return np.sign(u) * (0.5 * a**2 - a * np.log(2.0) + 0.5 * (spence(1.0 + np.exp(-2.0 * a)) + np.pi**2 / 12))
+
+
+def chamber_volume(value, compliance: float, ratio: float, threshold: float, blend: float, gas: float = 0.0,
+                   offset: float = 1.0):  # fmt: skip
+    """The integral from 0 to ``value`` of c(s) ds: the top chamber's volume change [m^3] (fluid
+    model, s = p_1) or the approximate model's G(F_1) [m] (s = F_1, c = 1 / k_1). The walls' part:
+    the integral of w is (s - b ln cosh((s - a) / b)) / 2 plus a constant; the gas's:
+    gas s / (s + offset), which falls without bound as s nears -offset."""
+    value = np.asarray(value, dtype=float)
+    gas_part = gas * value / gas_partial_pressure(value, offset)
+    if ratio == 1.0 or threshold == -np.inf:  # no vacuum stage
+        return compliance * value + gas_part
+    weight_integral = 0.5 * (value - blend * (_log_cosh((value - threshold) / blend) - _log_cosh(-threshold / blend)))
+    return compliance * (value + (ratio - 1.0) * weight_integral) + gas_part
+
+
+def chamber_energy(value, compliance: float, ratio: float, threshold: float, blend: float, gas: float = 0.0,
+                   offset: float = 1.0):  # fmt: skip
+    """The integral of s c(s) ds from 0 to ``value``: the energy stored in the top chamber [J] (the
+    fluid model: s = p_1, c = C_1(p_1); the approximate model: s = F_1, c = 1 / k_1(F_1)).
+
+    In closed form. The walls' part: since w = (1 - tanh u) / 2 with u = (s - a) / b and, with
+    L = ln cosh, the integral of s tanh((s - a) / b) ds is a b L(u) + b^2 (u L(u) - int_0^u L) (by
+    parts). The gas's part: gas offset (ln(P / offset) + offset / P - 1) with P = s + offset, the
+    work of Boyle's gas expanding from gauge 0. Vectorised over ``value``; tests/test_nonlinear_mounts.py
+    holds it to quadrature. The walls' terms at ``value`` and at 0 cancel where both lie far on one
+    side of the knee, so their absolute error is about 1e-15 compliance (|a| + |value|)^2 (mount D:
+    below 2e-17 J), not a relative one: far below any energy the balance is measured against, but
+    not small against the energy of a pressure of a few pascals."""
+    value = np.asarray(value, dtype=float)
+    partial = gas_partial_pressure(value, offset)
+    gas_part = gas * offset * (np.log(partial / offset) + offset / partial - 1.0) if gas else 0.0 * value
+    quadratic = 0.5 * value**2
+    if ratio == 1.0 or threshold == -np.inf:  # no vacuum stage
+        return compliance * quadratic + gas_part
+
+    def tanh_antiderivative(s):
+        u = (s - threshold) / blend
+        log_cosh = _log_cosh(u)
+        return threshold * blend * log_cosh + blend**2 * (u * log_cosh - _log_cosh_integral(u))
+
+    tanh_part = tanh_antiderivative(value) - tanh_antiderivative(0.0)
+    return compliance * (quadratic + (ratio - 1.0) * (0.5 * quadratic - 0.5 * tanh_part)) + gas_part
+
+
+@dataclass(frozen=True)
+class TopChamber:
+    """One top chamber's law in the units of its model (module docstring): the walls' upper-stage
+    ``compliance``, the stage ``ratio``, ``threshold`` and ``blend``, the free ``gas`` at gauge 0 and
+    the gas's pressure ``offset`` (ambient less vapour pressure)."""
+
+    compliance: float
+    ratio: float
+    threshold: float
+    blend: float
+    gas: float
+    offset: float
+
+    @property
+    def _law(self) -> tuple[float, ...]:
+        return (self.compliance, self.ratio, self.threshold, self.blend, self.gas, self.offset)
+
+    def compliance_at(self, value):
+        """c(s)."""
+        return chamber_compliance(value, *self._law)
+
+    def volume(self, value):
+        """The integral of c from 0 to ``value``."""
+        return chamber_volume(value, *self._law)
+
+    def energy(self, value):
+        """The integral of s c(s) from 0 to ``value``."""
+        return chamber_energy(value, *self._law)
