@@ -77,7 +77,7 @@ class ClearanceElement:
     """A non-linear two-terminal mount element with internal states (fluid pressures and flows, or
     the approximate model's m_ie and m_de), between the engine ``a`` and the body ``b``.
 
-    ``model`` is a :class:`~hydromount.analysis.hybrid.ClearanceModel` written for the blocked-base
+    ``model`` is a :class:`~hydromount.mounts.clearance.ClearanceModel` written for the blocked-base
     rig; in the vehicle its piston displacement is the mount's compression x = x_b - x_a [m] (the
     engine moving down onto the body), and its transmitted force F_T [N] pushes the engine up and
     the body down (Eqs. 13-16; paper_notes.md, A17). ``internal_dof`` is the number of DOFs of its

@@ -512,6 +512,13 @@ class HarmonicBalance:
         i = int(round(section_periods * self.samples)) % self.samples
         return UPPER if upper[i] else LOWER if lower[i] else FREE
 
+    def state_samples(self, solution: HarmonicSolution) -> np.ndarray:
+        """The model's state at the balance's time samples of one period, (samples, n_states) (the
+        plate's coordinate as its series gives it)."""
+        omega = 2 * np.pi * solution.freq_hz
+        z, dz, _ = self._series(_resize(solution.coefficients, self.width), omega)
+        return self.system.full_states(z, dz).T
+
     def penetration(self, c) -> float:
         """Largest excursion of the plate's series beyond either stop, over the gap, on a fine grid."""
         sys = self.system

@@ -33,7 +33,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from hydromount.analysis import compiled as cc
-from hydromount.mounts.clearance import SwitchingError
+from hydromount.mounts.clearance import SwitchingError, lowest_absolute_pressure
 
 NEUTRAL_TOLERANCE = 1e-3
 """Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
@@ -82,6 +82,9 @@ class SteadyState:
     found as the reference finds it (then there are no multipliers)."""
     rejected_multiplier: float = float("nan")
     """The largest multiplier of an unstable orbit Newton converged to and that was rejected."""
+    lowest_absolute_pressure_Pa: float = float("nan")
+    """The lowest absolute pressure of any chamber over the record (256 samples per period; NaN for a
+    model without chamber pressures): at or above 0 in a mount that can exist."""
 
     @property
     def largest_multiplier(self) -> float:
@@ -278,11 +281,11 @@ class CompiledRig:
         last = {}
 
         def residual(state, keep=False):
-            end, end_mode, switches, loss, _, modes = self.run(
+            end, end_mode, switches, loss, samples, modes = self.run(
                 state, mode, freq_hz, amplitude, repeat, phase, sample_t=sample_t if keep else None
             )
             if keep:  # the run from the final iterate is the record of the steady state
-                last.update(state=state, run=(end, switches, loss, modes))
+                last.update(state=state, run=(end, switches, loss, modes, samples))
             return (end[unknowns] - state[unknowns]) / scale[unknowns], end_mode
 
         def jacobian_at(state, r0, relative_step=NEWTON_STEP):
@@ -410,9 +413,11 @@ class CompiledRig:
         period = 1.0 / freq_hz
         if run is None:
             sample_t = repeat * period * np.arange(256 * repeat) / (256 * repeat)
-            end, _, switches, loss, _, modes = self.run(start, mode, freq_hz, amplitude, repeat, sample_t=sample_t)
+            end, _, switches, loss, samples, modes = self.run(
+                start, mode, freq_hz, amplitude, repeat, sample_t=sample_t
+            )
         else:
-            end, switches, loss, modes = run
+            end, switches, loss, modes, samples = run
         fourier = end[self.n_mount] - 1j * end[self.n_mount + 1]
         stiffness = fourier / (-0.5j * amplitude * repeat * period)
         work, dissipated = end[self.n_mount - 2], end[self.n_mount - 1]
@@ -430,4 +435,5 @@ class CompiledRig:
             energy_balance_error=float((work - dissipated - loss) / work),
             open_fraction=float(np.mean(modes == cc.FREE)),
             periods_integrated=self.periods_integrated,
+            lowest_absolute_pressure_Pa=lowest_absolute_pressure(self.model, samples[:, : self.n_mount]),
         )

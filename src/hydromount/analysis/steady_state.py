@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hydromount.mounts.clearance import FREE
+from hydromount.mounts.clearance import FREE, lowest_absolute_pressure
 
 METHODS = ("shooting", "reference", "harmonic_balance")
 BALANCE_HARMONICS = 40
@@ -72,6 +72,9 @@ class PeriodicSolution:
     """The balance's Fourier coefficients (its next point's start)."""
     waveform: object | None = None
     """One repetition sampled (:class:`~hydromount.analysis.rig.RigResult`), when asked for."""
+    lowest_absolute_pressure_Pa: float = float("nan")
+    """The lowest absolute pressure of any chamber over the steady state [Pa] (NaN for a model without
+    chamber pressures): a mount that can exist keeps it above 0."""
 
     @property
     def force_harmonics_N(self) -> np.ndarray | None:
@@ -137,6 +140,7 @@ class SteadyStateSolver:
             largest_multiplier=state.largest_multiplier,
             stable=state.stable,
             periods_integrated=state.periods_integrated,
+            lowest_absolute_pressure_Pa=state.lowest_absolute_pressure_Pa,
         )
 
     def _reference(self, freq, amplitude, initial) -> PeriodicSolution:
@@ -158,6 +162,7 @@ class SteadyStateSolver:
             open_fraction=float(np.mean(result.modes == FREE)),
             periods_integrated=result.periods_to_steady_state,
             waveform=result,
+            lowest_absolute_pressure_Pa=lowest_absolute_pressure(self.model, result.states),
         )
 
     def _harmonic_balance(self, freq, amplitude, initial) -> PeriodicSolution:
@@ -185,6 +190,7 @@ class SteadyStateSolver:
             largest_multiplier=stability.largest_multiplier if stability else float("nan"),
             stable=stability.stable if stability else None,
             coefficients=solution.coefficients,
+            lowest_absolute_pressure_Pa=lowest_absolute_pressure(self.model, self._balance.state_samples(solution)),
         )
 
 

@@ -256,6 +256,10 @@ class HydraulicBushingModel(ClearanceModel):
     def chamber_pressures(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return y[..., P1], y[..., P2]
 
+    def absolute_pressures(self, states: np.ndarray) -> np.ndarray:
+        """p_1 and p_2 absolute [Pa], (samples, 2)."""
+        return states[:, [P1, P2]] + self.spec.ambient_pressure
+
     def chamber_signals(self, states: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         """The chambers' waveforms, {(quantity, unit): values}: p_1, p_2 [kPa] from states (samples, 6)."""
         return {("p1", "kPa"): states[:, P1] / 1e3, ("p2", "kPa"): states[:, P2] / 1e3}

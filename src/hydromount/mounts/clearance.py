@@ -90,3 +90,18 @@ class ClearanceModel(ABC):
     def at_stop(self, y: np.ndarray, stop: str) -> np.ndarray:
         """``y`` with the gap coordinate set exactly to the stop (removes round-off drift)."""
         return y
+
+    def absolute_pressures(self, states: np.ndarray) -> np.ndarray | None:
+        """The chambers' absolute pressures [Pa], (samples, chambers), from states (samples, n_states);
+        None for a model without chamber pressures. A liquid cannot go below its vapour pressure, so
+        a mount that can exist keeps these above 0 (checked where the numbers are made)."""
+        return None
+
+
+def lowest_absolute_pressure(model, states: np.ndarray) -> float:
+    """The lowest absolute pressure [Pa] of any chamber of ``model`` over ``states`` (samples,
+    n_states) (NaN without chamber pressures or samples)."""
+    pressures = model.absolute_pressures(np.atleast_2d(np.asarray(states, dtype=float)))
+    if pressures is None or pressures.size == 0:
+        return float("nan")
+    return float(pressures.min())

@@ -60,6 +60,7 @@ def _solution_row(label: str, solution) -> dict:
         largest_floquet_multiplier=solution.largest_multiplier,
         stable=pd.NA if solution.stable is None else solution.stable,
         steady_state_method=solution.method,
+        lowest_absolute_pressure_kPa=solution.lowest_absolute_pressure_Pa / 1e3,
     )
 
 

@@ -20,6 +20,7 @@ from hydromount.analysis.transient import HarmonicForce
 from hydromount.analysis.vehicle_time import VehicleTimeResponse, time_response
 from hydromount.errors import ParameterError, ParameterErrors
 from hydromount.mounts import mount_from_spec
+from hydromount.mounts.clearance import lowest_absolute_pressure
 from hydromount.mounts.nonlinear import LinearisedMount
 from hydromount.network import Network, assemble
 from hydromount.params import ApproximateMountSpec, FluidMountSpec, load_mount, load_vehicle, uses_nominal_amplitude
@@ -39,11 +40,13 @@ MOUNT_SIGNAL = "mount"
 @dataclass(frozen=True)
 class MountVariant:
     """Changes to a non-linear mount's spec for one run: the decoupler (``free``/``fixed``), and the
-    non-linearities switched off one at a time (paper_notes.md, A18)."""
+    non-linearities switched off one at a time (paper_notes.md, A18, A19; ``cavitation`` off removes the
+    top chamber's free gas, and with it the bound above the vapour pressure, A24)."""
 
     decoupler: str | None = None
     vacuum_stage: bool = True
     turbulent_track: bool = True
+    cavitation: bool = True
 
     def apply(self, spec):
         fluid = spec.fluid if isinstance(spec, ApproximateMountSpec) else spec
@@ -60,6 +63,8 @@ class MountVariant:
             update["vacuum_compliance_ratio"] = 1.0
         if not self.turbulent_track:
             update["track_turbulent_resistance"] = 0.0
+        if not self.cavitation:
+            update["free_gas_volume"] = 0.0
         fluid = fluid.model_copy(update=update)
         return spec.model_copy(update={"fluid": fluid}) if isinstance(spec, ApproximateMountSpec) else fluid
 
@@ -241,6 +246,15 @@ def steady_harmonics(
     return pd.DataFrame(rows)
 
 
+def lowest_record_pressure_Pa(network: Network, response: VehicleTimeResponse) -> float:
+    """The lowest absolute pressure of any chamber of the non-linear mount over the whole record,
+    start-up transient included, at the record's samples [Pa] (NaN for a linear mount or a model
+    without chamber pressures)."""
+    if not network.clearance_elements or response.mount_states is None:
+        return float("nan")
+    return lowest_absolute_pressure(network.clearance_elements[0].model, response.mount_states)
+
+
 def vehicle_tables(
     label: str,
     vehicle_file: Path | str,
@@ -262,4 +276,5 @@ def vehicle_tables(
     harmonics.insert(0, "model", label)
     harmonics["energy_balance_error"] = response.energy_balance_error
     harmonics["decoupler_switches"] = response.switches
+    harmonics["lowest_absolute_pressure_kPa"] = lowest_record_pressure_Pa(network, response) / 1e3
     return time_table(label, network, response), spectra_table(label, network, response, settings), harmonics
