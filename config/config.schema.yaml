@@ -78,6 +78,7 @@ properties:
             decoupler: {enum: [free, fixed]}
             vacuum_stage: {type: boolean}
             turbulent_track: {type: boolean}
+            cavitation: {type: boolean}
           required: [mount]
           additionalProperties: false
     required: [reference, figure_models, other_models, rtol, models]

@@ -134,6 +134,8 @@ def fig10_variant(wildcards):
         options.append("--no-vacuum-stage")
     if not model.get("turbulent_track", True):
         options.append("--laminar-track")
+    if not model.get("cavitation", True):
+        options.append("--no-cavitation")
     return " ".join(options)
 
 

@@ -58,7 +58,7 @@ def cmd_vehicle(args) -> None:
         check_harmonic_record(settings, force, args.harmonic_periods)
     except ValueError as exc:
         raise UsageError(f"--force-freq-hz/--sample-rate-hz/--duration-s: {exc}") from None
-    variant = MountVariant(args.decoupler, not args.no_vacuum_stage, not args.laminar_track)
+    variant = MountVariant(args.decoupler, not args.no_vacuum_stage, not args.laminar_track, not args.no_cavitation)
     try:
         variant.apply(spec)
     except ValueError as exc:
@@ -137,6 +137,9 @@ def add_vehicle(sub) -> None:
     p.add_argument("--decoupler", choices=("free", "fixed"), help="fluid mount: override the file's decoupler")
     p.add_argument("--no-vacuum-stage", action="store_true", help="fluid/approximate: one-stage top chamber")
     p.add_argument("--laminar-track", action="store_true", help="fluid/approximate: no turbulent track loss R_i1")
+    p.add_argument(
+        "--no-cavitation", action="store_true", help="fluid/approximate: no free gas, the top chamber unbounded below"
+    )
     p.add_argument(
         "--nominal-amplitude-pp-mm",
         type=float,
