@@ -22,6 +22,7 @@ from hydromount.studies.vehicle_spectra import MountVariant, build_vehicle
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
 APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
 FLOW_LAW_FILE = PARAMS / "mount_D_approximate_flow_law.yaml"
+CAVITATING_FILE = PARAMS / "mount_D_fluid_cavitating.yaml"  # with free gas: the cavitation bound (A24)
 
 
 def _model(mount_file, amplitude_pp_m=2e-3, **update):
@@ -31,12 +32,21 @@ def _model(mount_file, amplitude_pp_m=2e-3, **update):
     return rig_model(spec, amplitude_pp_m)
 
 
+def _approximate_of(fluid_file):
+    """The approximate model (Table 5) of the fluid model in ``fluid_file``."""
+    spec = load_mount(APPROXIMATE_FILE)
+    return rig_model(spec.model_copy(update={"fluid": load_mount(fluid_file)}), 2e-3)
+
+
 def _fluid_equations(s, y, mode, x, v):
-    """Eqs. (2)-(6) as printed, with C_1(p_1) the two-stage chamber (5 kPa blend) and R = R_0 + R_1 |q|,
-    written here independently of the law module: dy/dt, F_T, the pressing force, the impact."""
+    """Eqs. (2)-(6) as printed, with C_1(p_1) the two-stage chamber (5 kPa blend) plus the free gas's
+    Boyle compliance V_g P / (p_1 + P)^2 (P = p_ambient - p_vapour), and R = R_0 + R_1 |q|, written
+    here independently of the law module: dy/dt, F_T, the pressing force, the impact."""
     p1, p2, q_i, q_d, _ = y[:5]
     weight = 0.5 * (1 - np.tanh((p1 - s.vacuum_pressure) / 5e3))
+    gas_offset = s.ambient_pressure - s.vapour_pressure
     c1 = s.top_compliance * (1 + (s.vacuum_compliance_ratio - 1) * weight)
+    c1 += s.free_gas_volume * gas_offset / (p1 + gas_offset) ** 2
     r_i = s.track_resistance + s.track_turbulent_resistance * abs(q_i)
     r_d = s.decoupler_resistance + s.decoupler_turbulent_resistance * abs(q_d)
     if mode != FREE:
@@ -62,7 +72,8 @@ def _approximate_equations(p, y, mode, x, v):
     Eq. 12a with the coupled acceleration), independently of the law module."""
     x_ie, v_ie, x_de, v_de, f1 = y[:5]
     weight = 0.5 * (1 - np.tanh((f1 - p.f1_vacuum) / p.f1_blend))
-    k1 = p.k_1 / (1 + (p.vacuum_ratio - 1) * weight)
+    gas = p.gas_stroke * p.f1_gas_offset / (f1 + p.f1_gas_offset) ** 2  # the free gas, in F_1 and x
+    k1 = 1.0 / ((1 + (p.vacuum_ratio - 1) * weight) / p.k_1 + gas)
     b_ie = p.b_ie + p.b_ie_per_speed * abs(v_ie)
     f2 = p.k_2 * (x_ie + x_de)
     force = p.k_r * x + p.b_r * v + f1
@@ -82,19 +93,28 @@ def _approximate_equations(p, y, mode, x, v):
     return np.array(rates), force, push, (after, 0.5 * p.m_ie * p.m_de / total * v_de**2)
 
 
-@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, FLOW_LAW_FILE, "fixed"])
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, FLOW_LAW_FILE, "fixed", CAVITATING_FILE, "gas"])
 @pytest.mark.parametrize("mode", [FREE, UPPER, LOWER])
 def test_the_law_kernels_state_the_paper_s_equations(mount_file, mode):
     """Each mount's law is written once (its compiled kernels, which the reference, the compiled
     integrator, shooting, the balance and the vehicle all call); here it is held to the paper's
     equations written out independently in this test, at random states in every mode: the right-hand
     side, F_T, the contact force and the impact map (catches a transcription error in the one law)."""
-    model = _model(FLUID_FILE, decoupler="fixed") if mount_file == "fixed" else _model(mount_file)
+    if mount_file in ("fixed", "gas"):  # the fixed decoupler; the approximate model of a cavitating fluid
+        model = _model(FLUID_FILE, decoupler="fixed") if mount_file == "fixed" else _approximate_of(CAVITATING_FILE)
+    else:
+        model = _model(mount_file)
     rng = np.random.default_rng(7)
     scale = model.state_scale(1e-3)
     for _ in range(20):
         y = rng.normal(size=7) * scale
         x, v = rng.normal() * 1e-3, rng.normal() * 0.3
+        # the chamber's law holds above the vapour pressure (no trajectory reaches it; below, the
+        # kernel floors the gas's partial pressure): keep the top chamber's random state there
+        if model.law == "fluid":
+            y[0] = max(y[0], -0.95 * (model.spec.ambient_pressure - model.spec.vapour_pressure))
+        else:
+            y[4] = max(y[4], -0.95 * model.p.f1_gas_offset)
         if model.law == "fluid":
             rates, force, push, (after, lost) = _fluid_equations(model.spec, y, mode, x, v)
         else:

@@ -15,11 +15,13 @@ import re
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import PARAMS
 from matplotlib.collections import PathCollection, QuadMesh
 from matplotlib.lines import Line2D
 from PIL import Image
 
 from hydromount import plots
+from hydromount.params import load_mount
 from hydromount.plots import parse_data_id
 
 pytestmark = [pytest.mark.pipeline, pytest.mark.xdist_group("pipeline")]
@@ -261,7 +263,10 @@ def test_sweep_figures_draw_the_sweep_table(built):
             assert "R_i1 [Pa s²/m⁶]" in ax.get_ylabel()
     nominal = [line for ax in fig.axes for line in ax.lines if line.get_label() == "nominal design"]
     assert len(nominal) == len(meshes)
-    assert {(line.get_xdata()[0], line.get_ydata()[0]) for line in nominal} == {(0.5, 1.013e12)}  # mount_D_fluid.yaml
+    mount = load_mount(PARAMS / "mount_D_fluid.yaml")
+    nominal_design = (mount.decoupler_gap * 1e3, mount.track_turbulent_resistance)
+    for line in nominal:
+        assert (line.get_xdata()[0], line.get_ydata()[0]) == pytest.approx(nominal_design)
     _check_style(fig)
     plots.plt.close(fig)
 

@@ -14,6 +14,7 @@ from hydromount.params import FluidMountSpec, load_mount
 
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
 APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+CAVITATING_FILE = PARAMS / "mount_D_fluid_cavitating.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -102,17 +103,22 @@ def test_dynamic_stiffness_is_converged(fluid, which):
         assert abs(default - tight) / abs(tight) < 1e-3
 
 
-@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, CAVITATING_FILE, "gas"])
 @pytest.mark.parametrize("vacuum_stage", [True, False])
 def test_stored_energy_in_closed_form_is_the_quadrature(mount_file, vacuum_stage):
-    """The two-stage chamber's energy (the dilogarithm closed form) equals adaptive quadrature of
-    s c(s) ds across the stage's knee and far on either side of it, with the stage and without; near
-    zero to its absolute bound, 1e-15 c (|knee| + |value|)^2 (the docstring's)."""
+    """The top chamber's energy (the dilogarithm closed form of the stages, the logarithm of the free
+    gas) equals adaptive quadrature of s c(s) ds across the stage's knee, far on either side of it
+    and close to the vapour pressure, with the stage and without; near zero to its absolute bound,
+    1e-15 c (|knee| + |value|)^2 (the docstring's)."""
     from scipy.integrate import quad
 
     from hydromount.mounts.rig_models import rig_model
 
-    spec = load_mount(mount_file)
+    if mount_file == "gas":  # the approximate model of the cavitating fluid model
+        spec = load_mount(APPROXIMATE_FILE)
+        spec = spec.model_copy(update={"fluid": load_mount(CAVITATING_FILE)})
+    else:
+        spec = load_mount(mount_file)
     if not vacuum_stage:
         no_stage = {"vacuum_compliance_ratio": 1.0}
         if isinstance(spec, FluidMountSpec):
@@ -122,11 +128,14 @@ def test_stored_energy_in_closed_form_is_the_quadrature(mount_file, vacuum_stage
     model = rig_model(spec, 1e-3)
     if isinstance(model, FluidMountModel):
         index, compliance, knee = 0, model.top_compliance, model.spec.vacuum_pressure
+        bound = model.spec.ambient_pressure - model.spec.vapour_pressure  # -bound: the vapour pressure
     else:
-        index, knee = 4, model.p.f1_vacuum
+        index, knee, bound = 4, model.p.f1_vacuum, model.p.f1_gas_offset
         compliance = lambda f: 1.0 / model.top_stiffness(f)  # noqa: E731
     near_zero = knee * np.array([1e-8, -1e-6, 1e-4])
-    for value in np.concatenate([np.linspace(3 * knee, -2 * knee, 23), [knee, 1.01 * knee, 40 * knee], near_zero]):
+    near_vapour = -bound * np.array([0.9, 0.99, 0.999])
+    values = np.concatenate([np.linspace(-bound, -2 * knee, 23)[1:], [knee, 1.01 * knee, -40 * knee], near_zero])
+    for value in np.concatenate([values, near_vapour]):
         expected, _ = quad(lambda s: s * compliance(s), 0.0, value, limit=400, epsabs=0.0, epsrel=1e-13)
         y = np.zeros(7)
         y[index] = value

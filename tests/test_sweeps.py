@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -251,7 +252,9 @@ def test_a_failing_chunk_names_every_failed_point_and_writes_nothing(tmp_path, c
     mount.write_text((PARAMS / "mount_D_fluid.yaml").read_text())
     path = _write_sweep(tmp_path, mounts={"fluid": str(mount)}, chunk_size=2)
     assert main(["sweep", "plan", str(path), "--out", str(tmp_path / "points.csv")]) == 0
-    mount.write_text(mount.read_text().replace("k_r: 375.7 N/mm", "k_r: -1 N/mm"))
+    broken, count = re.subn(r"^k_r: .*$", "k_r: -1 N/mm", mount.read_text(), flags=re.MULTILINE)
+    assert count == 1
+    mount.write_text(broken)
     out = tmp_path / "chunks" / "0000.csv"
     with pytest.raises(SystemExit) as info:
         main(["sweep", "chunk", str(path), "--chunk", "0", "--out", str(out)])

@@ -1,0 +1,143 @@
+"""A top chamber that cannot pull below its fluid's vapour pressure (paper_notes.md, A24).
+
+The law (:mod:`hydromount.mounts.top_chamber`): a little free gas in the top chamber, isothermal,
+in bubbles that also hold the fluid's vapour, adds the compliance V_g P / (p_1 + P)^2 (P the ambient
+less the vapour pressure). Checked here, on mount D recalibrated with 0.01 cm^3 of gas
+(params/mount_D_fluid_cavitating.yaml): the law's integrals against its compliance, that the
+recalibration gives back mount D, the bound on the rig by two independent methods at the grid's
+hardest points (and that without the gas the same points fall below absolute vacuum, so the bound
+is the gas's doing), both decouplers over the whole Fig. 8 grid, and that the pipeline's tables
+report the lowest pressure of every non-linear point (mount D of the pipeline is not bounded yet).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import PARAMS, REPO
+
+from hydromount.analysis.steady_state import RigDrive, SteadyStateSolver
+from hydromount.mounts.rig_models import rig_model
+from hydromount.mounts.top_chamber import TopChamber
+from hydromount.params import load_mount
+from hydromount.studies.nonlinear_mounts import estimate_table, stiffness_sweep
+from hydromount.studies.responses import frequency_grid
+from hydromount.yaml_files import read_yaml_mapping
+
+FLUID = PARAMS / "mount_D_fluid_cavitating.yaml"
+APPROXIMATE = PARAMS / "mount_D_approximate.yaml"  # its fluid model replaced by FLUID below
+# At 3 mm p-p just below the track's physical resonance the top chamber's pressure swings furthest:
+# without the gas it reaches -194 kPa gauge there (free decoupler; the lowest of the Fig. 8 grid).
+HARDEST = [(3e-3, 17.0), (3e-3, 19.0), (2e-3, 18.0)]
+
+
+@pytest.fixture(scope="module")
+def chamber():
+    spec = load_mount(FLUID)
+    return rig_model(spec, 2e-3).chamber
+
+
+def test_the_chamber_law_is_consistent(chamber):
+    """Its volume's derivative is its compliance, its energy's derivative is s c(s); the compliance
+    is positive; the volume it can give grows without bound toward the vapour pressure; without gas
+    it is the paper's two stages (written out here)."""
+    s = np.linspace(-0.999 * chamber.offset, 3e5, 4001)
+    h = 1e-3 * np.minimum(1.0, (s + chamber.offset) / 1e3)  # steps that stay inside the law's domain
+    numeric = (chamber.volume(s + h) - chamber.volume(s - h)) / (2 * h)
+    assert np.allclose(numeric, chamber.compliance_at(s), rtol=1e-6)
+    numeric = (chamber.energy(s + h) - chamber.energy(s - h)) / (2 * h)
+    assert np.allclose(numeric, s * chamber.compliance_at(s), rtol=1e-5, atol=1e-9 * chamber.compliance * 1e5)
+    assert np.all(chamber.compliance_at(s) > 0)
+    toward = -chamber.offset * (1 - np.logspace(-1, -9, 9))
+    volumes = chamber.volume(toward)
+    assert np.all(np.diff(volumes) < 0) and volumes[-1] < -1e6 * chamber.gas  # without bound
+    no_gas = TopChamber(**{**chamber.__dict__, "gas": 0.0})
+    weight = 0.5 * (1 - np.tanh((s - chamber.threshold) / chamber.blend))
+    assert np.allclose(no_gas.compliance_at(s), chamber.compliance * (1 + (chamber.ratio - 1) * weight), rtol=1e-14)
+
+
+def test_the_recalibrated_mount_gives_back_mount_d():
+    """The quasi-linear estimate from the cavitating model's virtual measurement at 2 mm p-p, on the
+    calibration's 15 frequencies, gives back the paper's mount D: every parameter within 1 %, b_r
+    (the least determined) within 3 % (the issue's bound)."""
+    mount_d = load_mount(PARAMS / "mount_quasilinear_D.yaml")
+    fit = estimate_table(stiffness_sweep(load_mount(FLUID), np.linspace(1.0, 50.0, 15), [2e-3], "fluid")).iloc[0]
+    for name in ("k_r", "k_1", "b_ie", "m_ie"):
+        assert fit[name] == pytest.approx(getattr(mount_d, name), rel=0.01), name
+    assert fit["b_r"] == pytest.approx(mount_d.b_r, rel=0.03)
+
+
+def _approximate():
+    """The approximate model of the cavitating fluid model (Table 5: the gas as V_g / A_r, A_r P)."""
+    return load_mount(APPROXIMATE).model_copy(update={"fluid": load_mount(FLUID)})
+
+
+def _lowest_kPa(spec, amplitude_pp_m, freq_hz, method):
+    solution = SteadyStateSolver(rig_model(spec, amplitude_pp_m), method).solve(RigDrive(freq_hz, amplitude_pp_m))
+    return solution.lowest_absolute_pressure_Pa / 1e3
+
+
+@pytest.mark.parametrize("decoupler", ["free", "fixed"])
+@pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), HARDEST)
+def test_the_top_chamber_stays_above_the_vapour_pressure_on_the_rig(decoupler, amplitude_pp_m, freq_hz):
+    """At the grid's hardest points, by shooting and by the reference (scipy Radau, waiting for the
+    transient): the lowest absolute pressure of both chambers is at or above the vapour pressure, and
+    the two methods agree on it; without the gas, the same steady state goes below absolute vacuum."""
+    spec = load_mount(FLUID).model_copy(update={"decoupler": decoupler})
+    vapour_kPa = spec.vapour_pressure / 1e3
+    shooting = _lowest_kPa(spec, amplitude_pp_m, freq_hz, "shooting")
+    reference = _lowest_kPa(spec, amplitude_pp_m, freq_hz, "reference")
+    assert shooting >= vapour_kPa and reference >= vapour_kPa
+    assert shooting == pytest.approx(reference, abs=0.05)  # kPa: the samples differ, not the orbit
+    without_gas = _lowest_kPa(spec.model_copy(update={"free_gas_volume": 0.0}), amplitude_pp_m, freq_hz, "shooting")
+    assert without_gas < 0.0
+
+
+@pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), HARDEST)
+def test_the_approximate_model_keeps_the_bound(amplitude_pp_m, freq_hz):
+    """The approximate model takes the gas from its fluid model (Table 5: V_g / A_r, A_r P), so its
+    F_1 / A_r stays above the vapour pressure too."""
+    spec = _approximate()
+    assert _lowest_kPa(spec, amplitude_pp_m, freq_hz, "shooting") >= spec.fluid.vapour_pressure / 1e3
+
+
+@pytest.mark.parametrize("decoupler", ["free", "fixed"])
+def test_both_decouplers_stay_above_the_vapour_pressure_over_the_fig8_grid(decoupler):
+    """The Fig. 8 grid of the configuration, every amplitude and frequency (shooting, each steady
+    state's record)."""
+    grid = read_yaml_mapping(REPO / "config" / "config.yaml")["fig8"]
+    spec = load_mount(FLUID).model_copy(update={"decoupler": decoupler})
+    freq_hz = frequency_grid(grid["freq_min_hz"], grid["freq_max_hz"], grid["freq_step_hz"])
+    table = stiffness_sweep(spec, freq_hz, [a * 1e-3 for a in grid["amplitudes_pp_mm"]], "fluid_fixed")
+    assert len(table) == len(freq_hz) * len(grid["amplitudes_pp_mm"])
+    assert table["lowest_absolute_pressure_kPa"].min() >= spec.vapour_pressure / 1e3
+
+
+@pytest.mark.pipeline
+@pytest.mark.xdist_group("pipeline")
+def test_the_pipeline_tables_report_the_lowest_pressure(built):
+    """Every point of the Fig. 8 table and every non-linear model of Fig. 10 reports the lowest
+    absolute pressure of its chambers, the linear model none. (The pipeline's mount D has no gas yet,
+    so these values are what tells how far below vacuum it goes, A24.)"""
+    fig8 = pd.read_csv(built / "results" / "fig8_dynamic_stiffness.csv")
+    assert fig8["lowest_absolute_pressure_kPa"].notna().all()
+    fig10 = pd.read_csv(built / "results" / "fig10_harmonics.csv")
+    lowest = fig10.groupby("model")["lowest_absolute_pressure_kPa"].min()
+    models = read_yaml_mapping(built / "config" / "config.yaml")["fig10"]["models"]
+    linear = [label for label, model in models.items() if model["mount"] in ("rubber", "quasi_linear")]
+    assert set(lowest.index) == set(models) and linear
+    assert lowest[linear].isna().all()
+    assert lowest.drop(linear).notna().all()
+
+
+@pytest.mark.xfail(strict=True, raises=RuntimeError, reason="40 harmonics cannot follow the chamber's flat floor (A24)")
+def test_the_harmonic_balance_follows_the_cavitating_chamber():
+    """Not yet: the harmonic balance (40 harmonics) of the cavitating mount at 2 mm p-p, 15 Hz, where
+    the chamber sits near its vapour pressure for part of the period, against shooting within 0.5 %
+    in |K*|. It does not converge (strict: this test fails loudly once it does, and A24 changes)."""
+    model = rig_model(load_mount(FLUID), 2e-3)
+    drive = RigDrive(15.0, 2e-3)
+    shooting = SteadyStateSolver(model, "shooting").solve(drive)
+    balance = SteadyStateSolver(model, "harmonic_balance").solve(drive)
+    assert abs(balance.dynamic_stiffness / shooting.dynamic_stiffness - 1) < 5e-3
