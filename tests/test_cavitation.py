@@ -141,3 +141,15 @@ def test_the_harmonic_balance_follows_the_cavitating_chamber():
     shooting = SteadyStateSolver(model, "shooting").solve(drive)
     balance = SteadyStateSolver(model, "harmonic_balance").solve(drive)
     assert abs(balance.dynamic_stiffness / shooting.dynamic_stiffness - 1) < 5e-3
+
+
+def test_the_cavitation_switch_removes_the_gas():
+    """MountVariant(cavitation=False) (``hydromount vehicle --no-cavitation``) leaves a fluid mount, or
+    the fluid model behind an approximate one, without its free gas, and changes nothing else."""
+    from hydromount.studies.vehicle_spectra import MountVariant
+
+    fluid = load_mount(FLUID)
+    assert fluid.free_gas_volume > 0
+    off = MountVariant(cavitation=False).apply(fluid)
+    assert off.free_gas_volume == 0 and off.model_copy(update={"free_gas_volume": fluid.free_gas_volume}) == fluid
+    assert MountVariant(cavitation=False).apply(_approximate()).fluid.free_gas_volume == 0
