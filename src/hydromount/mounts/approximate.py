@@ -158,10 +158,12 @@ def parameter_vector(parameters: EffectiveParameters) -> np.ndarray:
 def top_stiffness(p, f1):
     """k_1(F_1) [N/m]: the top chamber of the fluid model, k_1 / ratio in the vacuum stage and softened
     without bound by its free gas as F_1 nears A_r times the vapour pressure (gauge)."""
-    compliance = chamber_compliance(
-        f1, 1.0 / p[K_1], p[VACUUM_RATIO], p[F1_VACUUM], p[F1_BLEND], p[GAS_STROKE], p[F1_GAS_OFFSET]
+    # c(F_1) k_1, the compliance relative to the upper stage's 1 / k_1: without gas this is exactly
+    # k_1 / stage factor, the law as it was before the gas
+    relative = chamber_compliance(
+        f1, 1.0, p[VACUUM_RATIO], p[F1_VACUUM], p[F1_BLEND], p[K_1] * p[GAS_STROKE], p[F1_GAS_OFFSET]
     )
-    return 1.0 / compliance
+    return p[K_1] / relative
 
 
 @_kernel
