@@ -1,0 +1,41 @@
+"""Fig. 7's claim that both models keep the decoupler closed for the same share of the period,
+measured over the whole repeat cycle and not only the plotted periods (issue "Physical mount"):
+the fluid model's 5 Hz, 1 mm p-p steady state repeats after several periods, each closed for a
+different share."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import PARAMS, REPO
+
+from hydromount.mounts.rig_models import rig_model
+from hydromount.params import load_mount
+from hydromount.studies.nonlinear_mounts import steady_waveform
+from hydromount.yaml_files import read_yaml_mapping
+
+pytestmark = pytest.mark.xdist_group("fig7_cycle")
+
+
+def _closed_shares(mount_file, freq_hz, amplitude_pp_m):
+    """The share of each period of one repeat cycle with the decoupler closed, and of the cycle."""
+    record = steady_waveform(rig_model(load_mount(mount_file), amplitude_pp_m), freq_hz, amplitude_pp_m)
+    per_period = len(record.t_s) // record.repeat_periods
+    closed = record.modes != "free"
+    shares = [closed[k * per_period : (k + 1) * per_period].mean() for k in range(record.repeat_periods)]
+    return np.array(shares), float(closed.mean())
+
+
+def test_fig7_closed_share_over_the_whole_repeat_cycle():
+    """Over the whole cycle the fluid model is closed 0.354 of the time (its periods 0.30-0.40), the
+    approximate model 0.332: 0.022 apart, inside the claim's threshold (data/paper_results.yaml), but
+    not the 0.01 the three plotted periods give (paper_notes.md, status table)."""
+    config = read_yaml_mapping(REPO / "config" / "config.yaml")["fig7"]
+    freq_hz, amplitude_pp_m = config["freq_hz"], config["amplitude_pp_mm"] * 1e-3
+    claims = read_yaml_mapping(REPO / "data" / "paper_results.yaml")["fig7_waveforms"]["claims"]
+    threshold = next(c["threshold"] for c in claims if c["kind"] == "closed_fraction_difference")
+    fluid_periods, fluid = _closed_shares(PARAMS / "mount_D_fluid.yaml", freq_hz, amplitude_pp_m)
+    approximate_periods, approximate = _closed_shares(PARAMS / "mount_D_approximate.yaml", freq_hz, amplitude_pp_m)
+    assert len(fluid_periods) > 1 and np.ptp(fluid_periods) > 0.05  # the periods do differ
+    assert abs(fluid - approximate) < threshold
+    assert abs(fluid - approximate) == pytest.approx(0.022, abs=0.002)
