@@ -7,13 +7,19 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 
-.PHONY: all test test-slurm browser install lint lock clean bench bench-sweep
+.PHONY: all test test-fast test-slurm browser install lint lock clean bench bench-sweep
 
 all: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/report.html --report-after-run
 
+# Every test but the SLURM ones; prints the ten slowest.
 test: $(STAMP)
-	$(BIN)/python -m pytest -n 2 --dist loadgroup
+	$(BIN)/python -m pytest -n 2 --dist loadgroup --durations=10
+
+# The edit-test loop (under a minute on two cores): the unit and property tests and a dry run of the
+# whole pipeline (tests/test_workflow_dry_run.py), without the tests marked slow or pipeline.
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -n 2 --dist loadgroup -m "not slow and not pipeline and not slurm"
 
 # Debian's chromium and chromium-driver for the report's browser test (tests/test_report_browser.py),
 # installed with apt-get if missing (root). Without them `make test` skips that test (CI fails it).
