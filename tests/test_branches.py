@@ -13,6 +13,10 @@ from hydromount.analysis.shooting import CompiledRig
 from hydromount.mounts.rig_models import rig_model
 from hydromount.params import load_mount
 
+# Both tests read the traced branch (a module fixture, most of their time): on one xdist worker it is
+# traced once.
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("branch_1mm")]
+
 
 @pytest.fixture(scope="module")
 def branch_1mm():

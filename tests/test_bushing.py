@@ -171,6 +171,7 @@ def test_loss_angle_peak_lies_between_the_passages_resonances_and_moves_down_wit
 # ---- (3) three steady-state methods, (4) the energy balance -------------------------------------------
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), [(0.3e-3, 9.0), (1e-3, 15.0)])
 def test_shooting_reference_and_harmonic_balance_agree_where_the_turbulent_loss_matters(
     spec, model, amplitude_pp_m, freq_hz
@@ -216,6 +217,7 @@ def test_chamber_pressures_stay_above_vacuum_at_1_mm_not_at_2_mm(model):
 # ---- (5) the vehicle --------------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_vehicle_with_the_bushing_compiled_and_reference_agree_and_it_has_6_plus_2_dof(spec):
     """200 N at 10 Hz (chamber pressures within +-100 kPa; at the paper's 1000 N they would not be). The
     linearised network adds the two passages' nodes; its poles are the law's at rest (the law's
@@ -256,6 +258,7 @@ def test_vehicle_with_the_bushing_compiled_and_reference_agree_and_it_has_6_plus
 # ---- (6) the commands -------------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_commands_run_on_the_bushing(tmp_path, capsys):
     """stiffness with each steady-state solver, waveform with each, vehicle with each integrator: exit
     0, no traceback, and the three stiffness tables agree."""

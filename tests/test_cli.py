@@ -53,6 +53,7 @@ def test_a_repeated_option_replaces_its_default():
     assert parse(frf).pair == ["engine:engine"]  # the default itself is never changed
 
 
+@pytest.mark.slow
 def test_installed_console_script_runs():
     script = Path(sys.executable).parent / "hydromount"
     assert script.is_file(), "the project is not installed (make install)"
@@ -253,6 +254,7 @@ def test_stiffness_tables_from_spreadsheets_and_with_bad_frequencies(tmp_path, c
 FLUID_FILE = VEHICLE_FILE.parent / "mount_D_fluid.yaml"
 
 
+@pytest.mark.slow
 def test_rig_commands_write_tidy_tables_and_refuse_linear_mounts(tmp_path, capsys):
     import pandas as pd
 
@@ -376,6 +378,7 @@ def test_vehicle_refuses_a_dynamic_stiffness_table_and_linear_commands_refuse_no
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_vehicle_writes_tidy_tables_for_a_linear_mount_and_concat_filters_rows(tmp_path, capsys):
     import pandas as pd
 
@@ -433,6 +436,7 @@ def test_concat_where_matches_numbers_and_refuses_values_no_row_has(tmp_path, ca
     assert "no row has it" in capsys.readouterr().err and not out.exists()
 
 
+@pytest.mark.slow
 def test_bench_prints_ratios_and_deviations_on_a_small_grid(tmp_path, capsys):
     """The benchmark's output, not its timings (never asserted): per model and solver the seconds per
     point, the ratio to the reference and the deviation from it, which must be within the 0.5 %."""

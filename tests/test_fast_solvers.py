@@ -132,6 +132,7 @@ def test_the_law_kernels_state_the_paper_s_equations(mount_file, mode):
 GRID = [(0.5e-3, 3.0), (0.5e-3, 20.0), (2e-3, 5.0), (2e-3, 15.0), (3e-3, 10.0), (3e-3, 40.0)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
 @pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), GRID)
 def test_shooting_gives_the_reference_dynamic_stiffness(mount_file, amplitude_pp_m, freq_hz):
@@ -152,6 +153,7 @@ def test_shooting_gives_the_reference_dynamic_stiffness(mount_file, amplitude_pp
     assert abs(tight.energy_balance_error) < 1e-5
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("mount_file", "amplitude", "freq"), [(FLUID_FILE, 1e-3, 31.0), (APPROXIMATE_FILE, 0.5e-3, 15.0)]
 )
@@ -186,6 +188,7 @@ def test_floquet_multipliers_predict_how_a_perturbation_decays(mount_file, ampli
     assert rate == pytest.approx(state.largest_multiplier, rel=0.15)
 
 
+@pytest.mark.slow
 def test_an_unstable_orbit_is_not_reported_as_the_steady_state():
     """At 1 mm, 3 Hz the fluid model's period-1 orbit that Newton converges to is unstable (the
     reference finds no periodic state there at all); the fast path then integrates to the attractor,
@@ -200,6 +203,7 @@ def test_an_unstable_orbit_is_not_reported_as_the_steady_state():
     assert abs(abs(state.dynamic_stiffness) / abs(reference.dynamic_stiffness) - 1) < 5e-3
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("mount_file", "variant"),
     [(FLUID_FILE, MountVariant(decoupler="fixed")), (FLUID_FILE, MountVariant()), (APPROXIMATE_FILE, MountVariant())],
@@ -223,6 +227,7 @@ def test_compiled_vehicle_integrator_gives_the_reference_response(mount_file, va
 FIXED_GRID = [(0.5e-3, 15.0), (2e-3, 5.0), (2e-3, 15.0), (3e-3, 15.0), (3e-3, 40.0)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), FIXED_GRID)
 def test_three_methods_agree_on_the_smooth_model(amplitude_pp_m, freq_hz):
     """The fluid model with a fixed decoupler (vacuum stage and turbulent loss, no clearance): the
@@ -238,6 +243,7 @@ def test_three_methods_agree_on_the_smooth_model(amplitude_pp_m, freq_hz):
         assert abs(np.degrees(np.angle(k / reference))) < 0.5
 
 
+@pytest.mark.slow
 def test_harmonic_balance_converges_in_the_number_of_harmonics():
     """At 3 mm, 15 Hz (the vacuum stage's knee in every cycle) the error against shooting (rtol
     1e-10) falls steadily as harmonics are added: 10 -> 20 -> 40 -> 80."""
@@ -251,6 +257,7 @@ def test_harmonic_balance_converges_in_the_number_of_harmonics():
     assert errors[1] < 1e-2 and errors[2] < 2e-3 and errors[3] < 2e-4
 
 
+@pytest.mark.slow
 def test_a_plate_released_at_a_stop_that_falls_back_is_caught():
     """Released at the lower stop (contact force just tensile) while the flow pushes it back: it may
     leave and return within one step. The compiled integrator must see the return, as the reference
@@ -292,6 +299,7 @@ def test_the_balances_limit_blas_to_one_thread():
     assert blas_threads() == before
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
 def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
     """Fig. 7's point (5 Hz, 1 mm p-p): every waveform the figure shows, from the compiled path's

@@ -34,6 +34,7 @@ def _deviation(k, reference):
 GRID = [(a, f) for a in (0.5e-3, 2e-3) for f in (2.0, 8.0, 15.0, 30.0)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
 @pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), GRID)
 def test_balance_gives_the_shooting_dynamic_stiffness(mount_file, amplitude_pp_m, freq_hz):
@@ -62,6 +63,7 @@ def test_flow_law_variant(amplitude_pp_m, freq_hz):
     assert magnitude < 1e-3 and angle < 0.05
 
 
+@pytest.mark.slow
 def test_the_plate_follows_the_event_driven_orbit():
     """The plate's gap coordinate over the period, the balance's series against shooting's samples
     (2 mm, 15 Hz: a flight each way, the rest of the period pressed on a stop): they coincide, the
@@ -89,6 +91,7 @@ def test_the_plate_follows_the_event_driven_orbit():
     assert rms[1] < 0.6 * rms[0] and rms[1] < 5e-3
 
 
+@pytest.mark.slow
 def test_balance_converges_in_the_number_of_harmonics():
     """At 2 mm, 15 Hz (the plate at a stop 93 % of the period, two impacts) the error against shooting
     (rtol 1e-10) falls steadily as harmonics are added, 10 -> 20 -> 40 -> 80."""
@@ -99,6 +102,7 @@ def test_balance_converges_in_the_number_of_harmonics():
     assert errors[0] > 1e-2 and errors[3] < 3e-4
 
 
+@pytest.mark.slow
 def test_epsilon_does_not_change_the_answer():
     """DLFT's coefficient only steers Newton: over two decades of it K* changes by far less than the
     truncation error (and converges to the same value as harmonics are added)."""
@@ -170,6 +174,7 @@ def test_sweep_solver_harmonic_balance_covers_the_clearance_models():
     assert (balance["decoupler_open_fraction"] < 1.0).all()
 
 
+@pytest.mark.slow
 def test_the_integrator_tells_the_balance_s_unstable_branch():
     """Continued in frequency at 1 mm p-p, the balance stays on a period-1 branch that is unstable
     from 3 to 6 Hz. Shooting from the balance's state gives that orbit's multipliers (the largest
@@ -262,6 +267,7 @@ def _orbit_start(model, solver, solution):
     return rig_state(solver, solution.coefficients, solution.freq_hz, 0.0, solver.contact_at(solution, 0.0))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
 @pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), [(0.5e-3, 20.0), (2e-3, 5.0), (3e-3, 40.0)])
 def test_three_methods_agree_on_the_clearance_models(mount_file, amplitude_pp_m, freq_hz):

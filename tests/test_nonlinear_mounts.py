@@ -41,6 +41,7 @@ def test_the_approximate_model_takes_its_parameters_from_the_fluid_model(fluid):
     assert p.k_1 > 10 * p.k_2 and p.b_ie > p.b_de and p.m_ie > 100 * p.m_de
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("freq_hz", [3.0, 15.0, 40.0])
 def test_fixed_decoupler_at_tiny_amplitude_is_the_linear_mount(fluid, freq_hz):
     """No vacuum stage, no turbulent loss, no decoupler: K* equals the linearised analytic K*."""
@@ -52,6 +53,7 @@ def test_fixed_decoupler_at_tiny_amplitude_is_the_linear_mount(fluid, freq_hz):
     assert result.switches_per_period == 0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("freq_hz", [5.0, 20.0])
 def test_approximate_model_tends_to_the_quasi_linear_model_as_b_de_grows(freq_hz):
     """The text: the quasi-linear model is the limit b_de -> infinity (m_de then rides on m_ie)."""
@@ -70,6 +72,7 @@ def test_approximate_model_tends_to_the_quasi_linear_model_as_b_de_grows(freq_hz
     assert errors[0] > errors[1] > errors[2]  # the error falls like 1 / b_de
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["fluid", "approximate"])
 def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(fluid, which):
     """Input work = dissipation + impact losses to 1e-3, at 5 Hz, 1 mm p-p (the decoupler switches);
@@ -89,6 +92,7 @@ def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(fluid, wh
             assert model.pressing_force(t, y, mode, x, v) >= -1e-6 * force_scale
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["fluid", "approximate"])
 def test_dynamic_stiffness_is_converged(fluid, which):
     """Tightening the integration tolerance and the periodicity tolerance tenfold changes |K*| and
@@ -157,6 +161,7 @@ def test_switch_count_bound_gives_a_clear_error(fluid):
         )
 
 
+@pytest.mark.slow
 def test_decoupled_at_small_amplitude_coupled_at_large(fluid):
     """The text: "soft" (decoupled) at small amplitudes, coupled at large ones; switching within
     0.3-3 mm p-p. At 10 Hz: 0.3 mm never closes the decoupler, 3 mm keeps it closed most of the time
@@ -230,6 +235,7 @@ def test_paper_values_of_mount_D_agree_with_its_parameter_file(paper):
         assert getattr(spec, name) == pytest.approx(to_si(printed, dimension))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("freq_hz", "amplitude"), [(7.0, 3e-3), (14.0, 0.5e-3)])
 def test_clearance_model_with_the_fluid_laws_reproduces_the_fluid_model(fluid, freq_hz, amplitude):
     """With the same constitutive laws, the approximate model (Eqs. 8b-12: the clearance element, its

@@ -7,6 +7,7 @@ from hydromount.params import load_mount, load_vehicle
 from hydromount.studies.rubber_damping import infer_rubber_damping
 
 
+@pytest.mark.slow
 def test_file_value_of_b_r_lies_in_the_interval_that_reproduces_table3(paper):
     printed = paper["table3_modes_rubber"]
     table = infer_rubber_damping(

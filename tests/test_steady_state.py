@@ -13,6 +13,7 @@ APPROXIMATE_FILE = "params/mount_D_approximate.yaml"
 FLUID_FILE = "params/mount_D_fluid.yaml"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
 def test_every_method_returns_one_solution_type_and_they_agree(mount_file):
     """2 mm p-p, 15 Hz (the plate flies and sits on both stops): shooting, the balance and the

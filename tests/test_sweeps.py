@@ -151,6 +151,7 @@ def test_a_point_at_the_file_values_equals_the_fig8_sweep(tmp_path):
     np.testing.assert_allclose(got, reference["magnitude_N_per_m"].to_numpy(), rtol=1e-9)  # CSV: 10 digits
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("network", ["quasi_linear_estimate", "linearised"])
 def test_more_track_loss_damps_the_engine_bounce_more(tmp_path, network):
     """Physics: raising the inertia track's turbulent resistance raises the engine-bounce damping at

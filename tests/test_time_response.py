@@ -13,6 +13,7 @@ from hydromount.analysis.transient import HarmonicForce, exact_response, integra
 FORCE = HarmonicForce("engine", 1000.0, 10.0)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fixture", ["rubber_network", "quasi_linear_network"])
 def test_integrator_agrees_with_exact_solution_over_the_whole_record(request, fixture):
     network = request.getfixturevalue(fixture)
