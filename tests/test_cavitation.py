@@ -78,6 +78,7 @@ def _lowest_kPa(spec, amplitude_pp_m, freq_hz, method):
     return solution.lowest_absolute_pressure_Pa / 1e3
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("decoupler", ["free", "fixed"])
 @pytest.mark.parametrize(("amplitude_pp_m", "freq_hz"), HARDEST)
 def test_the_top_chamber_stays_above_the_vapour_pressure_on_the_rig(decoupler, amplitude_pp_m, freq_hz):
@@ -102,6 +103,7 @@ def test_the_approximate_model_keeps_the_bound(amplitude_pp_m, freq_hz):
     assert _lowest_kPa(spec, amplitude_pp_m, freq_hz, "shooting") >= spec.fluid.vapour_pressure / 1e3
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("decoupler", ["free", "fixed"])
 def test_both_decouplers_stay_above_the_vapour_pressure_over_the_fig8_grid(decoupler):
     """The Fig. 8 grid of the configuration, every amplitude and frequency (shooting, each steady
@@ -131,6 +133,7 @@ def test_the_pipeline_tables_report_the_lowest_pressure(built):
     assert lowest.drop(linear).notna().all()
 
 
+@pytest.mark.slow
 @pytest.mark.xfail(strict=True, raises=RuntimeError, reason="40 harmonics cannot follow the chamber's flat floor (A24)")
 def test_the_harmonic_balance_follows_the_cavitating_chamber():
     """Not yet: the harmonic balance (40 harmonics) of the cavitating mount at 2 mm p-p, 15 Hz, where

@@ -15,6 +15,7 @@ BAD_CONFIGS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("override, expected", BAD_CONFIGS.values(), ids=BAD_CONFIGS)
 def test_bad_config_names_the_key(tmp_path, override, expected):
     config = tmp_path / "bad.yaml"

@@ -14,7 +14,7 @@ from hydromount.params import load_mount
 from hydromount.studies.nonlinear_mounts import steady_waveform
 from hydromount.yaml_files import read_yaml_mapping
 
-pytestmark = pytest.mark.xdist_group("fig7_cycle")
+pytestmark = [pytest.mark.xdist_group("fig7_cycle"), pytest.mark.slow]
 
 
 def _closed_shares(mount_file, freq_hz, amplitude_pp_m):
