@@ -158,30 +158,28 @@ def test_shooting_gives_the_reference_dynamic_stiffness(mount_file, amplitude_pp
     ("mount_file", "amplitude", "freq"), [(FLUID_FILE, 1e-3, 31.0), (APPROXIMATE_FILE, 0.5e-3, 15.0)]
 )
 def test_floquet_multipliers_predict_how_a_perturbation_decays(mount_file, amplitude, freq):
-    """The largest non-neutral multiplier mu of a stable orbit: a perturbation of the steady state,
-        integrated by the reference integrator, shrinks per period by about |mu| (within 15 %) relative to
-    the unperturbed orbit integrated alike. The
-        points have |mu| of 0.89 (fluid, the plate free at the period boundary) and 0.45 (approximate,
-        at a stop), so the decay stands well above the integration noise."""
+    """The largest non-neutral multiplier mu of a stable orbit (from the variational equations): a
+    perturbation of the steady state, integrated directly (the plain integrator at rtol 1e-11, which
+    knows nothing of the variational equations), shrinks per period by about |mu| (within 15 %)
+    relative to the unperturbed orbit integrated alike. The points have |mu| of 0.89 (fluid, the
+    plate free at the period boundary) and 0.45 (approximate, at a stop), so the decay stands well
+    above the integration noise. (The compiled integrator is held to the reference's elsewhere.)"""
     model = _model(mount_file, amplitude)
     state = CompiledRig(model).steady_state(freq, amplitude)
     assert state.stable
-    omega = 2 * np.pi * freq
-
-    def piston(t):
-        return 0.5 * amplitude * np.sin(omega * t), 0.5 * amplitude * omega * np.cos(omega * t)
-
     scale = model.state_scale(0.5 * amplitude)
-    y0 = np.array(state.state, dtype=float)
+    y0 = np.concatenate([state.state, [0.0, 0.0]])
+    y0[model.n_periodic :] = 0.0
     index = 2 if mount_file == FLUID_FILE else 1  # the track flow / m_ie's velocity
     perturbed = y0.copy()
     perturbed[index] += 1e-2 * scale[index]
+    direct = CompiledRig(model, rtol=1e-11)
     deviations = []
-    (y, mode), (y_ref, mode_ref) = (perturbed, state.mode), (y0, state.mode)
+    mode0 = cc.MODE_CODES[state.mode]
+    (y, mode), (y_ref, mode_ref) = (perturbed, mode0), (y0, mode0)
     for k in range(12):
-        span = (k / freq, (k + 1) / freq)
-        y, mode, _ = simulate(model, piston, span, y, mode, rtol=1e-11, atol=1e-13 * scale)
-        y_ref, mode_ref, _ = simulate(model, piston, span, y_ref, mode_ref, rtol=1e-11, atol=1e-13 * scale)
+        y, mode, *_ = direct.run(y, mode, freq, 0.5 * amplitude, 1, k)
+        y_ref, mode_ref, *_ = direct.run(y_ref, mode_ref, freq, 0.5 * amplitude, 1, k)
         deviations.append(np.abs((y[:5] - y_ref[:5]) / scale[:5]).max())
     # late periods: the largest multiplier's direction dominates by then
     rate = (deviations[11] / deviations[6]) ** (1 / 5)
@@ -329,7 +327,8 @@ def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
     """Fixed decoupler, 1 mm p-p, 38 Hz, where the monodromy by Newton's small finite-difference step
     gave a largest multiplier anywhere in 0.77-0.93 and once called the harmonic balance's (stable)
     orbit unstable: shooting at rtol 1e-8 and 1e-10 and the integrator started from the balance's
-    state now agree within 0.005, and all call the orbit stable (shooting.MONODROMY_STEP)."""
+    state now agree within 0.005, and all call the orbit stable (the monodromy from the variational
+    equations; shooting.MONODROMY_STEP for the finite-difference one)."""
     from hydromount.analysis.balance_stability import balance_stability
     from hydromount.analysis.harmonic_balance import HarmonicBalance
     from hydromount.studies.nonlinear_mounts import HARMONIC_BALANCE_HARMONICS

@@ -42,6 +42,7 @@ from hydromount.mounts.laws import (
     law_pressing_force,
     law_put_at_stop,
     law_rhs,
+    law_rhs_jacobian,
     law_sources,
     law_transmitted_force,
 )
@@ -183,7 +184,107 @@ def integrate(
     the impact losses, so that the samples carry them. status: 0 ok, 1 too many switches, 2 step
     size underflow, 3 the plate is outside its gap (a free start beyond a stop, or a release straight
     into it)."""
+    no_sensitivity = np.zeros((0, 0))
+    return integrate_sensitivity(
+        system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t0, t1, z0, mode0, rtol, atol, h0,
+        sample_t, samples, sample_modes, max_switches, loss_index, no_sensitivity,
+    )  # fmt: skip
+
+
+@nb.njit(**_cache)
+def _jacobian_times(law, p, drive, t, z, mode, phi, out):
+    """out = J(t, z) phi, the rig's variational rate (the law's Jacobian at the piston's x(t), v(t))."""
+    x = drive[0] * np.sin(drive[1] * t)
+    v = drive[0] * drive[1] * np.cos(drive[1] * t)
+    law_rhs_jacobian(law, p, z, mode, x, v, phi, out)
+
+
+@nb.njit(**_cache)
+def _event_function(system, law, p, idx, z, mode, hit):
+    """The event function whose zero is the switch ``hit``: the distance to the upper stop, the gap to
+    the lower stop, or (a release) the pressing force (as the bisection's ``value``)."""
+    a, b = _event_value(system, law, p, idx, z, mode)
+    return b if hit == LOWER else a
+
+
+@nb.njit(**_cache)
+def _jump(law, p, y, stop):
+    """The impact map at ``stop`` in place (what the integrator does at a stop's event)."""
+    law_impact(law, p, y, stop)
+    law_put_at_stop(law, p, y, stop)
+
+
+@nb.njit(**_cache)
+def _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, z_plus,
+               mode_plus, hit, rtol, atol, phi):  # fmt: skip
+    """phi <- S phi at a switch at time t, S = G + (f+ - G f-) grad(h)^T / (grad(h) . f-) the saltation
+    matrix (the jump of the sensitivities at an event): G the Jacobian of the jump map (the impact at
+    a stop; the identity at a release), h the event function, f-/f+ the rates before and after. G and
+    grad(h) by finite differences of the law's own kernels (both are affine or nearly so in the state)."""
+    n = phi.shape[0]
+    n_z = z_minus.shape[0]
+    f_minus = np.zeros(n_z)
+    f_plus = np.zeros(n_z)
+    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, f_minus)
+    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_plus, mode_plus, f_plus)
+    gradient = np.zeros(n)
+    jump = np.eye(n)
+    probe = z_minus.copy()
+    base = z_minus.copy()
+    if hit != FREE:
+        _jump(law, p, base, hit)
+    for j in range(n):
+        step = 1e-7 * (abs(z_minus[j]) + atol[j] / rtol)
+        probe[j] = z_minus[j] + step
+        up = _event_function(system, law, p, idx, probe, mode_minus, hit)
+        if hit != FREE:
+            _jump(law, p, probe, hit)
+            for i in range(n):
+                jump[i, j] = (probe[i] - base[i]) / step
+            for i in range(n_z):
+                probe[i] = z_minus[i]
+        probe[j] = z_minus[j] - step
+        down = _event_function(system, law, p, idx, probe, mode_minus, hit)
+        probe[j] = z_minus[j]
+        gradient[j] = (up - down) / (2 * step)
+    rate = 0.0
+    for j in range(n):
+        rate += gradient[j] * f_minus[j]
+    kick = np.zeros(n)  # (f+ - G f-) / (grad(h) . f-)
+    for i in range(n):
+        acc = f_plus[i]
+        for j in range(n):
+            acc -= jump[i, j] * f_minus[j]
+        kick[i] = acc / rate
+    new = np.zeros((n, n))
+    for i in range(n):
+        for j in range(n):
+            acc = 0.0
+            for k in range(n):
+                acc += (jump[i, k] + kick[i] * gradient[k]) * phi[k, j]
+            new[i, j] = acc
+    for i in range(n):
+        for j in range(n):
+            phi[i, j] = new[i, j]
+
+
+@nb.njit(**_cache)
+def integrate_sensitivity(
+    system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx,
+    t0, t1, z0, mode0, rtol, atol, h0, sample_t, samples, sample_modes, max_switches, loss_index, phi,
+):  # fmt: skip
+    """:func:`integrate`, and with it (the rig only) the sensitivity of the mount's periodic states,
+    ``phi`` (n x n, in place: on entry d z(t0) / d z0, usually the identity, on exit d z(t1) / d z0;
+    n = 0 for none). The variational equation phi' = J phi (J the law's analytic Jacobian) runs through
+    the same Runge-Kutta stages as the state, once a step is accepted: the derivative of the discrete
+    step, so it carries no noise of the step-size control, and stays stable wherever the state's step
+    is. Its value at an event comes from its own Hermite interpolant, and it jumps there by the saltation
+    matrix (:func:`_saltation`). Over one period from a periodic state, phi is the monodromy matrix."""
     n_z = z0.shape[0]
+    n_s = phi.shape[0]
+    dphi = np.zeros((7, n_s, n_s))
+    phi_stage = np.zeros((n_s, n_s))
+    stage_z = np.zeros((7, z0.shape[0]) if n_s > 0 else (0, 0))
     z = z0.copy()
     mode = mode0
     t = t0
@@ -204,6 +305,8 @@ def integrate(
         if a_start > slack or b_start < -slack:
             return z, mode, h, switches, impact_loss, 3
     system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
+    if n_s > 0:
+        _jacobian_times(law, p, drive, t, z, mode, phi, dphi[0])
     while t < t1:
         if h > t1 - t:
             h = t1 - t
@@ -218,6 +321,9 @@ def integrate(
                 tmp[i] = acc
             system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t + _C[stage] * h, tmp,
                        mode, k[stage])  # fmt: skip
+            if n_s > 0:
+                for i in range(n_z):
+                    stage_z[stage, i] = tmp[i]
         for i in range(n_z):
             z_new[i] = tmp[i]  # the 7th stage's argument is the 5th-order solution
         error = 0.0
@@ -232,6 +338,18 @@ def integrate(
             h *= max(0.2, 0.9 * error**-0.2)
             continue
         t_new = t + h
+        if n_s > 0:  # the sensitivities through the accepted step's stages; phi_stage ends as phi(t_new)
+            for stage in range(1, 7):
+                for i in range(n_s):
+                    for j in range(n_s):
+                        phi_stage[i, j] = phi[i, j]
+                for r in range(stage):
+                    weight = h * _A[stage, r]
+                    if weight != 0.0:
+                        for i in range(n_s):
+                            for j in range(n_s):
+                                phi_stage[i, j] += weight * dphi[r, i, j]
+                _jacobian_times(law, p, drive, t + _C[stage] * h, stage_z[stage], mode, phi_stage, dphi[stage])
         # Event in this step? A plate released at a stop starts exactly on it (a0 or b0 == 0): then it
         # is an event only if the step ends beyond the stop again, having left it in between.
         a0, b0 = _event_value(system, law, p, idx, z, mode)
@@ -288,9 +406,23 @@ def integrate(
             for i in range(n_z):
                 z[i] = z_new[i]
                 k[0, i] = k[6, i]
+            for i in range(n_s):
+                for j in range(n_s):
+                    phi[i, j] = phi_stage[i, j]
+                    dphi[0, i, j] = dphi[6, i, j]  # FSAL, as for the state
             h *= min(10.0, 0.9 * max(error, 1e-10) ** -0.2)
             continue
         # Switch at t_end.
+        if n_s > 0:  # the sensitivities at the switch, from their own Hermite interpolant over the step
+            flat = n_s * n_s
+            phi_end = np.zeros((n_s, n_s))
+            _hermite(t, phi.reshape(flat), dphi[0].reshape(flat), t_new, phi_stage.reshape(flat),
+                     dphi[6].reshape(flat), t_end, phi_end.reshape(flat))  # fmt: skip
+            for i in range(n_s):
+                for j in range(n_s):
+                    phi[i, j] = phi_end[i, j]
+        mode_minus = mode
+        z_minus = tmp.copy()
         t = t_end
         for i in range(n_z):
             z[i] = tmp[i]
@@ -309,6 +441,10 @@ def integrate(
         if switches > max_switches:
             return z, mode, h, switches, impact_loss, 1
         system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
+        if n_s > 0:
+            _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, z,
+                       mode, hit, rtol, atol, phi)  # fmt: skip
+            _jacobian_times(law, p, drive, t, z, mode, phi, dphi[0])
     return z, mode, h, switches, impact_loss, 0
 
 
@@ -367,6 +503,10 @@ def warm_up() -> None:
                       np.ones(n_z), 0.0, sample_t, samples, modes, 10, -1)  # fmt: skip
             sample_rates(system, law, p, drive, one, one, np.ones(1), np.ones(1), one, idx, sample_t, samples, modes,
                          np.zeros((2, n_z)), np.zeros(2))  # fmt: skip
+            if system == RIG:
+                integrate_sensitivity(system, law, p, drive, one, one, np.ones(1), np.ones(1), one, idx, 0.0, 1e-4, z,
+                                      FREE, 1e-6, np.ones(n_z), 0.0, sample_t, samples, modes, 10, -1,
+                                      np.eye(n_mount - 2))  # fmt: skip
         states, xs = np.zeros((2, n_mount)), np.zeros(2)
         rates_at_samples(law, p, states, FREE, xs, xs, np.zeros((2, n_mount)))
         forces_at_samples(law, p, states, xs, xs, np.zeros(2))

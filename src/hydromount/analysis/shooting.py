@@ -4,10 +4,16 @@ event-driven integrator (:mod:`hydromount.analysis.compiled`), with Floquet mult
 The period map P takes the mount state at a period boundary (t = k T, where x = 0 and x' = X_a w) to
 the state one period later. A periodic steady state is a fixed point y = P(y); instead of waiting for
 the transient to decay (the reference, :func:`hydromount.analysis.rig.run_rig`), Newton's method
-solves P(y) - y = 0 with the Jacobian of P from finite differences. That Jacobian at the fixed point
-is the monodromy matrix: its eigenvalues are the Floquet multipliers, all inside the unit circle for a
-stable orbit. (Finite differences of the whole map include the jumps of the sensitivities at the
-switches, the saltation matrices, without writing them down.)
+solves P(y) - y = 0. The Jacobian of P at the fixed point is the monodromy matrix: its eigenvalues are
+the Floquet multipliers, all inside the unit circle for a stable orbit. It comes from the variational
+equations, integrated with the period through the same Runge-Kutta stages and jumped by the saltation
+matrix at every switch (:func:`hydromount.analysis.compiled.integrate_sensitivity`, the law's analytic
+``rhs_jacobian``): one run, about twice a plain one, and free of the step-size control's noise.
+``jacobian="finite_differences"`` takes it instead from one run per unknown (the former method, which
+includes the saltation without writing it down), kept as the independent check. In a sweep the first
+guess is the secant through the last two orbits and Newton's first Jacobian the secant through their
+monodromies; Newton steps are chord steps, and a run carries the variational equations only where
+that pays (:meth:`CompiledRig._newton_variational`).
 
 Two directions are neutral, with a multiplier of exactly 1. Each model conserves one quantity: the
 fluid model the chambers' volume balance V_1(p_1) + C_2 p_2 - A_r x (V_1 the top chamber's volume
@@ -38,9 +44,11 @@ from hydromount.mounts.clearance import SwitchingError, lowest_absolute_pressure
 NEUTRAL_TOLERANCE = 1e-3
 """Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
 NEWTON_STEP = 1e-5
-"""Finite-difference step of Newton's Jacobian, relative to each state's scale: enough to steer."""
+"""Finite-difference step of Newton's Jacobian (``jacobian="finite_differences"``), relative to each
+state's scale: enough to steer."""
 MONODROMY_STEP = 1e-4
-"""Step of the monodromy at the converged orbit, whose eigenvalues are the multipliers reported. The
+"""Step of the finite-difference monodromy at the converged orbit (``jacobian="finite_differences"``),
+whose eigenvalues are the multipliers reported. The
 adaptive integrator's noise (its step sequence changes with the start state: ~rtol a run) over the
 step is the Jacobian's error, and a step too large changes the orbit's sequence of switches: with
 1e-5 the largest multiplier of the fixed decoupler's orbit at 1 mm p-p, 38 Hz came out anywhere in
@@ -48,6 +56,16 @@ step is the Jacobian's error, and a step too large changes the orbit's sequence 
 the approximate model's orbit at 2 mm, 40 Hz (free 9 % of the period) gave 281 instead of 0.35. On
 the Fig. 8 grid 1e-4 calls unstable exactly the fluid model's four orbits at 1 mm, 3-6 Hz (3e-4
 adds 0.5 mm, 1 Hz)."""
+
+
+JACOBIANS = ("variational", "finite_differences")
+"""How Newton's Jacobian and the monodromy are found: from the variational equations integrated with
+the period (one run gives both, exact to the integration's accuracy), or by finite differences of
+whole periods (one run per unknown; kept as the independent check of the first)."""
+
+
+class _NoJacobian(Exception):
+    """The variational equations gave no finite Jacobian (a grazing switch)."""
 
 
 class OutOfGapError(RuntimeError):
@@ -109,7 +127,11 @@ _EMPTY1 = np.zeros(1)
 class CompiledRig:
     """The rig with a compiled mount model; ``model`` is the reference model it mirrors."""
 
-    def __init__(self, model, rtol: float = 1e-8, max_switches_per_period: int = 1000):
+    def __init__(self, model, rtol: float = 1e-8, max_switches_per_period: int = 1000,
+                 jacobian: str = "variational"):  # fmt: skip
+        if jacobian not in JACOBIANS:
+            raise ValueError(f"jacobian must be one of {', '.join(JACOBIANS)}, not {jacobian!r}")
+        self.jacobian = jacobian
         self.model = model
         self.law, self.p = cc.compiled_form(model)
         self.n_mount = model.n_states
@@ -119,9 +141,14 @@ class CompiledRig:
         self.max_switches = max_switches_per_period
         self._h = 0.0
         self.periods_integrated = 0
+        self.sensitivity_periods = 0
+        """Of ``periods_integrated``, those that carried the variational equations (each about twice the
+        cost of a plain period)."""
         # The monodromy of the last steady state, (mode, repeat, Jacobian): the first chord Jacobian
         # of the next point of a sweep (it changes little from one frequency to the next).
         self._previous_jacobian = None
+        # The last two orbits of a sweep, (f, X p-p, state, mode, monodromy): the secant predictor.
+        self._history = []
 
     # -- one or more periods ---------------------------------------------------------------------
 
@@ -133,10 +160,12 @@ class CompiledRig:
         return self.rtol * np.concatenate([scale, [force * period_s, force * period_s]])
 
     def run(self, z0, mode: int, freq_hz: float, amplitude_m: float, periods: float, t0_periods: float = 0,
-            sample_t=None):  # fmt: skip
+            sample_t=None, sensitivity=None):  # fmt: skip
         """Integrate ``periods`` periods from t = ``t0_periods`` periods (either may be fractional:
         a Poincare section at another phase); returns (z, mode, switches, impact loss, samples, sample
-        modes). ``sample_t`` are times relative to the start."""
+        modes). ``sample_t`` are times relative to the start. ``sensitivity`` (n_periodic x n_periodic,
+        in place): d z / d z0 of the periodic states, carried by the variational equations
+        (:func:`hydromount.analysis.compiled.integrate_sensitivity`)."""
         omega = 2 * np.pi * freq_hz
         period = 1.0 / freq_hz
         drive = np.array([amplitude_m, omega])
@@ -145,12 +174,16 @@ class CompiledRig:
         sample_modes = np.zeros(sample_t.shape[0], dtype=np.int64)
         t0 = t0_periods * period
         sample_t = sample_t + t0
-        z, mode, h, switches, loss, status = cc.integrate(
+        args = (
             cc.RIG, self.law, self.p, drive, _EMPTY2, _EMPTY2, _EMPTY1, _EMPTY1, _EMPTY2, self._idx,
             t0, t0 + periods * period, np.asarray(z0, dtype=float), mode, self.rtol,
             self._atol(amplitude_m, period), self._h, sample_t, samples, sample_modes,
             int(np.ceil(self.max_switches * periods)), -1,
         )  # fmt: skip
+        if sensitivity is None:
+            z, mode, h, switches, loss, status = cc.integrate(*args)
+        else:
+            z, mode, h, switches, loss, status = cc.integrate_sensitivity(*args, sensitivity)
         if status == 1:
             raise SwitchingError(
                 f"more than {self.max_switches} decoupler switches per period at {freq_hz:g} Hz; "
@@ -162,6 +195,8 @@ class CompiledRig:
             raise OutOfGapError(f"the plate left its gap at {freq_hz:g} Hz, X = {2e3 * amplitude_m:g} mm p-p")
         self._h = h
         self.periods_integrated += int(np.ceil(periods))
+        if sensitivity is not None:
+            self.sensitivity_periods += int(np.ceil(periods))
         return z, mode, switches, loss, samples, sample_modes
 
     # -- steady state ------------------------------------------------------------------------------
@@ -213,12 +248,18 @@ class CompiledRig:
         # section is moved a quarter or half period on (the phase), and the orbit carried back to t = 0.
         attempts = [(0, 1, 0.0), (1, 1, 0.0)] if initial is not None else [(warmup_periods, 1, 0.0)]
         attempts += [(0, 1, 0.25), (0, 1, 0.5), (0, 2, 0.0)]
+        attempts = [(*attempt, None) for attempt in attempts]
+        predicted = self._secant_prediction(freq_hz, amplitude_pp_m, initial)
+        if predicted is not None:  # first from the sweep's secant, then as before from the neighbour
+            attempts.insert(0, (0, 1, 0.0, predicted))
+        elif initial is None:  # a new sweep
+            self._history.clear()
         done = 0
-        for warmup, repeat, phase in attempts:
+        for warmup, repeat, phase, override in attempts:
             for k in range(warmup):
                 z, mode, *_ = self.run(z, mode, freq_hz, amplitude, 1, done + k)
             done += warmup
-            start, start_mode = z, mode
+            start, start_mode = (z, mode) if override is None else override
             if phase:
                 start, start_mode, *_ = self.run(z, mode, freq_hz, amplitude, phase, done)
             try:
@@ -235,6 +276,9 @@ class CompiledRig:
                 boundary, boundary_mode, *_ = self.run(z0, start_mode, freq_hz, amplitude, repeat - phase, phase)
                 state = replace(state, state=boundary[: self.n_mount], mode=cc.MODE_NAMES[boundary_mode])
             if state.stable:
+                if not phase and repeat == 1 and self._previous_jacobian is not None:
+                    self._history.append((freq_hz, amplitude_pp_m, state.state, state.mode, self._previous_jacobian))
+                    del self._history[:-2]
                 return state
             # An unstable orbit is not what a rig shows: let the integrator find the attractor.
             rejected = state.largest_multiplier
@@ -242,8 +286,36 @@ class CompiledRig:
         else:
             rejected = float("nan")
         self._previous_jacobian = None
+        self._history.clear()
         state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
         return replace(state, method="waiting", rejected_multiplier=rejected)
+
+    def _secant_prediction(self, freq_hz, amplitude_pp_m, initial):
+        """The secant predictor of a sweep in frequency: when ``initial`` is the last orbit this rig
+        found and the one before it was found at the same amplitude, in the same contact state at the
+        section, the orbit extrapolated linearly in frequency from the two (its conserved quantity
+        kept, the plate kept inside its gap), as (state, mode code); and the two orbits' monodromies
+        extrapolated alike become Newton's first Jacobian. None otherwise (Newton then starts from
+        ``initial`` as it is)."""
+        if initial is None or len(self._history) < 2:
+            return None
+        (f0, a0, y0, m0, j0), (f1, a1, y1, m1, j1) = self._history
+        if not (a0 == a1 == amplitude_pp_m and m0 == m1 == initial[1] and np.array_equal(y1, initial[0])):
+            return None
+        ratio = (freq_hz - f1) / (f1 - f0) if f1 != f0 else np.inf
+        if not 0.0 < ratio <= 2.0:  # not a steady march in frequency
+            return None
+        z1 = np.concatenate([y1, [0.0, 0.0]])
+        z1[self.n_periodic :] = 0.0
+        predicted = z1.copy()
+        predicted[: self.n_periodic] += ratio * (y1[: self.n_periodic] - y0[: self.n_periodic])
+        if self.model.gap_state is not None and m1 == "free":
+            g = self.model.gap_state
+            predicted[g] = min(max(predicted[g], 0.0), self.model.gap_state_top)
+        predicted = self._complete(predicted, self.conserved(z1))
+        if j0[2].shape == j1[2].shape:
+            self._previous_jacobian = (j1[0], j1[1], j1[2] + ratio * (j1[2] - j0[2]))
+        return predicted, cc.MODE_CODES[m1]
 
     def orbit_from(self, y, mode_name: str, freq_hz: float, amplitude_pp_m: float, section_periods: float = 0.0,
                    tolerance: float | None = None, max_iterations: int = 10) -> SteadyState | None:  # fmt: skip
@@ -271,6 +343,107 @@ class CompiledRig:
         return self._record(z0, mode, freq_hz, amplitude_pp_m, 1, multipliers, iterations, True, last)
 
     def _newton(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase=0.0):
+        """Newton on the period map from ``z`` in ``mode``: (orbit state, Floquet multipliers, iterations,
+        the last run) or None if it does not converge."""
+        if self.jacobian == "variational":
+            return self._newton_variational(z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations,
+                                            phase)  # fmt: skip
+        return self._newton_finite_differences(z, mode, freq_hz, amplitude, repeat, scale, tolerance,
+                                               max_iterations, phase)  # fmt: skip
+
+    def _newton_variational(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase):
+        """Newton on the period map with the monodromy from the variational equations.
+
+        A run that carries them (:meth:`run` with ``sensitivity``) gives the exact Jacobian of the
+        period map but costs about twice a plain run, so Newton uses it where it pays: steps are
+        chord steps with the last Jacobian known (the neighbour's monodromy in a sweep, Broyden-updated),
+        a run carries the variational equations when the step is expected to converge (the last
+        contraction of the residual, applied once more, falls below the tolerance) or when the chord
+        stops contracting (less than fourfold), and the converged orbit's own monodromy always comes
+        from such a run at the orbit itself: its eigenvalues are the Floquet multipliers. The unknowns
+        and the dependent state as in :meth:`_newton_finite_differences`; the dependent state's share
+        enters by the chain rule (d z_d / d z_i = -(dI/dz_i) / (dI/dz_d), I the conserved quantity)."""
+        unknowns = self._unknowns(mode)
+        n = self.n_periodic
+        z = z.copy()
+        z[self.n_periodic :] = 0.0
+        invariant = self.conserved(z)
+        sample_t = repeat * np.arange(256 * repeat) / (256 * repeat * freq_hz)
+        gap_index, gap_top = self.model.gap_state, self.model.gap_state_top
+        dependent = self.model.dependent_state
+        last = {}
+        u_scale = scale[unknowns]
+        identity = np.eye(unknowns.size)
+
+        def residual(state, exact):
+            """(r, its Jacobian or None, end mode) of the run from ``state``."""
+            phi = np.eye(n) if exact else None
+            end, end_mode, switches, loss, samples, modes = self.run(
+                state, mode, freq_hz, amplitude, repeat, phase, sample_t=sample_t, sensitivity=phi
+            )
+            last.update(state=state, run=(end, switches, loss, modes, samples))
+            r = (end[unknowns] - state[unknowns]) / u_scale
+            if not exact:
+                return r, None, end_mode
+            columns = phi[:, unknowns]
+            if dependent is not None:
+                gradient = self.model.conserved_gradient(state[: self.n_mount])
+                columns = columns - np.outer(phi[:, dependent], gradient[unknowns] / gradient[dependent])
+            # d r / d (z_i / scale_i), r = (P(z) - z)[unknowns] / scale[unknowns]
+            jacobian = columns[unknowns] * u_scale[None, :] / u_scale[:, None] - identity
+            if not np.all(np.isfinite(jacobian)):
+                raise _NoJacobian  # a grazing switch (the saltation's rate ~ 0): nothing to steer by
+            return r, jacobian, end_mode
+
+        previous = self._previous_jacobian
+        reuse = (
+            previous is not None and previous[0] == mode and previous[1] == repeat
+            and previous[2].shape[0] == unknowns.size and not phase
+        )  # fmt: skip
+        try:
+            r, exact, end_mode = residual(z, exact=not reuse)
+            jacobian = previous[2] if reuse else exact
+            contraction = 1e-2  # expected of the first step from a neighbour's orbit
+            for iteration in range(1, max_iterations + 1):
+                norm = np.abs(r).max()
+                if norm < tolerance and end_mode == mode:
+                    if exact is None:  # converged on a plain run: the orbit's monodromy from one more
+                        r, exact, end_mode = residual(z, exact=True)
+                    multipliers = np.linalg.eigvals(exact + identity)
+                    self._previous_jacobian = (mode, repeat, exact) if not phase else None
+                    return z, multipliers, iteration - 1, last["run"]
+                # Least squares with the neutral direction (a singular value ~ 0) cut off.
+                delta, *_ = np.linalg.lstsq(jacobian, -r, rcond=1e-7)
+                carry = contraction * norm < tolerance
+                damping = 1.0
+                for _ in range(4):
+                    trial = self._complete(z, invariant)
+                    trial[unknowns] += damping * delta * u_scale
+                    if mode == cc.FREE:  # a trial never puts the plate beyond a stop
+                        trial[gap_index] = min(max(trial[gap_index], 0.0), gap_top)
+                    trial = self._complete(trial, invariant)
+                    r_trial, exact, trial_mode = residual(trial, exact=carry)
+                    if np.abs(r_trial).max() < norm:
+                        break
+                    damping *= 0.5
+                trial_norm = np.abs(r_trial).max()
+                contraction = min(max(trial_norm / norm, 1e-6), 1.0)
+                if exact is not None:
+                    jacobian = exact
+                elif trial_norm > 0.25 * norm:  # the chord has stopped contracting: the exact Jacobian
+                    r_trial, exact, trial_mode = residual(trial, exact=True)
+                    jacobian = exact
+                else:
+                    step = (trial[unknowns] - z[unknowns]) / u_scale
+                    jacobian = jacobian + np.outer(r_trial - r - jacobian @ step, step) / (step @ step)
+                z, r, end_mode = trial, r_trial, trial_mode
+        except _NoJacobian:
+            pass
+        self._previous_jacobian = None
+        return None
+
+    def _newton_finite_differences(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations,
+                                   phase=0.0):  # fmt: skip
         unknowns = self._unknowns(mode)
         z = z.copy()
         z[self.n_periodic :] = 0.0

@@ -52,8 +52,13 @@ from hydromount.mounts.clearance import (
     ClearanceModel,
     parameter_vector_of,
 )
-from hydromount.mounts.flow_passage import describing_resistance, passage_resistance
-from hydromount.mounts.top_chamber import STAGE_BLEND_PA, TopChamber, chamber_compliance
+from hydromount.mounts.flow_passage import describing_resistance, passage_loss_slope, passage_resistance
+from hydromount.mounts.top_chamber import (
+    STAGE_BLEND_PA,
+    TopChamber,
+    chamber_compliance,
+    chamber_compliance_with_slope,
+)
 from hydromount.params import FluidMountSpec
 
 PARAMETERS = (
@@ -209,6 +214,44 @@ def rhs(p, y, mode, x, v, dy):
         dy[F1] = k1 * (v - v_ie)
         dy[DISSIPATED] = b_ie * v_ie * v_ie + p[B_R] * v * v
     dy[WORK] = transmitted_force(p, y, x, v) * v
+
+
+@_kernel
+def top_stiffness_with_slope(p, f1):
+    """(k_1(F_1) [N/m], dk_1/dF_1 [1/m]) of :func:`top_stiffness`, for the Jacobian."""
+    relative, slope = chamber_compliance_with_slope(
+        f1, 1.0, p[VACUUM_RATIO], p[F1_VACUUM], p[F1_BLEND], p[K_1] * p[GAS_STROKE], p[F1_GAS_OFFSET]
+    )
+    return p[K_1] / relative, -p[K_1] * slope / (relative * relative)
+
+
+@_kernel
+def rhs_jacobian(p, y, mode, x, v, phi, out):
+    """out = J phi, J = d(dy/dt)/dy of :func:`rhs` over the periodic states (x_ie, v_ie, x_de, v_de,
+    F_1): how the rates of the perturbations in the columns of ``phi`` (5 x k) follow from them, the
+    variational equations (tests/test_law_jacobians.py holds J to finite differences of :func:`rhs`)."""
+    v_ie, v_de, f1 = y[V_IE], y[V_DE], y[F1]
+    loss_slope = passage_loss_slope(p[B_IE], p[B_IE_PER_SPEED], v_ie)  # d(b_ie v_ie)/dv_ie
+    k1, k1_slope = top_stiffness_with_slope(p, f1)
+    # reciprocals and coefficients once: the column loop below is the variational equations' inner loop
+    per_track, per_plate, per_total = 1.0 / p[M_IE], 1.0 / p[M_DE], 1.0 / (p[M_IE] + p[M_DE])
+    free = mode == 0
+    df1_df1 = k1_slope * (v - v_ie - v_de) if free else k1_slope * (v - v_ie)
+    for j in range(phi.shape[1]):
+        d_xie, d_vie, d_xde, d_vde, d_f1 = phi[X_IE, j], phi[V_IE, j], phi[X_DE, j], phi[V_DE, j], phi[F1, j]
+        d_f2 = p[K_2] * (d_xie + d_xde)
+        out[X_IE, j] = d_vie
+        if free:
+            d_aie = (p[B_DE] * d_vde - loss_slope * d_vie) * per_track
+            out[V_IE, j] = d_aie
+            out[X_DE, j] = d_vde
+            out[V_DE, j] = (d_f1 - d_f2 - p[B_DE] * d_vde) * per_plate - d_aie
+            out[F1, j] = df1_df1 * d_f1 - k1 * (d_vie + d_vde)
+        else:
+            out[V_IE, j] = (d_f1 - d_f2 - loss_slope * d_vie) * per_total
+            out[X_DE, j] = 0.0
+            out[V_DE, j] = 0.0
+            out[F1, j] = df1_df1 * d_f1 - k1 * d_vie
 
 
 @_kernel

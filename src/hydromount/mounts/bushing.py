@@ -43,7 +43,7 @@ import numba as nb
 import numpy as np
 
 from hydromount.mounts.clearance import LOWER, MODE_CODES, ClearanceModel, parameter_vector_of
-from hydromount.mounts.flow_passage import passage_resistance
+from hydromount.mounts.flow_passage import passage_loss_slope, passage_resistance
 from hydromount.params import HydraulicBushingSpec
 
 PARAMETERS = (
@@ -83,6 +83,22 @@ def rhs(p, y, mode, x, v, dy):
     dy[Q_S] = (drop - r_s * q_s) / p[I_S]
     dy[WORK] = transmitted_force(p, y, x, v) * v
     dy[DISSIPATED] = r_l * q_l * q_l + r_s * q_s * q_s + p[B_R] * v * v
+
+
+@_kernel
+def rhs_jacobian(p, y, mode, x, v, phi, out):
+    """out = J phi, J = d(dy/dt)/dy of :func:`rhs` over the periodic states (p_1, p_2, q_l, q_s): how
+    the rates of the perturbations in the columns of ``phi`` (4 x k) follow from them, the variational
+    equations (tests/test_law_jacobians.py holds J to finite differences of :func:`rhs`)."""
+    long_slope = passage_loss_slope(p[R_L0], p[R_L1], y[Q_L])
+    short_slope = passage_loss_slope(p[R_S0], p[R_S1], y[Q_S])
+    for j in range(phi.shape[1]):
+        d_drop = phi[P1, j] - phi[P2, j]
+        d_pumped = -phi[Q_L, j] - phi[Q_S, j]
+        out[P1, j] = d_pumped / p[C_1]
+        out[P2, j] = -d_pumped / p[C_2]
+        out[Q_L, j] = (d_drop - long_slope * phi[Q_L, j]) / p[I_L]
+        out[Q_S, j] = (d_drop - short_slope * phi[Q_S, j]) / p[I_S]
 
 
 @_kernel

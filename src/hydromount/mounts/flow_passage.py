@@ -19,6 +19,13 @@ def passage_resistance(laminar, turbulent, flow):
     return laminar + turbulent * np.abs(flow)
 
 
+@register_jitable
+def passage_loss_slope(laminar, turbulent, flow):
+    """d(R(q) q)/dq = R_0 + 2 R_1 |q| [N s/m^5]: the slope of the pressure lost across the passage,
+    for the laws' Jacobians (the variational equations of :mod:`hydromount.analysis.compiled`)."""
+    return laminar + 2.0 * turbulent * np.abs(flow)
+
+
 def describing_resistance(laminar: float, turbulent: float, flow_amplitude: float) -> float:
     """R_0 + 8/(3 pi) R_1 Q: the constant resistance that dissipates as much over a cycle of a harmonic
     flow of amplitude Q [m^3/s] as R_0 + R_1 |q| does."""

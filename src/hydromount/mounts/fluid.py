@@ -41,8 +41,13 @@ from hydromount.mounts.clearance import (
     ClearanceModel,
     parameter_vector_of,
 )
-from hydromount.mounts.flow_passage import passage_resistance
-from hydromount.mounts.top_chamber import STAGE_BLEND_PA, TopChamber, chamber_compliance
+from hydromount.mounts.flow_passage import passage_loss_slope, passage_resistance
+from hydromount.mounts.top_chamber import (
+    STAGE_BLEND_PA,
+    TopChamber,
+    chamber_compliance,
+    chamber_compliance_with_slope,
+)
 from hydromount.params import FluidMountSpec
 
 PARAMETERS = (
@@ -115,6 +120,34 @@ def rhs(p, y, mode, x, v, dy):
     dy[V_D] = q_d
     dy[WORK] = transmitted_force(p, y, x, v) * v
     dy[DISSIPATED] = dissipated + p[B_R] * v * v
+
+
+@_kernel
+def rhs_jacobian(p, y, mode, x, v, phi, out):
+    """out = J phi, J = d(dy/dt)/dy of :func:`rhs` over the periodic states (p_1, p_2, q_i, q_d, V_d):
+    how the rates of the perturbations in the columns of ``phi`` (5 x k) follow from them, the
+    variational equations (tests/test_law_jacobians.py holds J to finite differences of :func:`rhs`)."""
+    p1, q_i, q_d = y[P1], y[Q_I], y[Q_D]
+    free = mode == 0
+    if not free:
+        q_d = 0.0
+    c1, c1_slope = chamber_compliance_with_slope(
+        p1, p[C_1], p[VACUUM_RATIO], p[P_V], p[BLEND], p[GAS], p[GAS_OFFSET]
+    )  # C_1(p_1) and its slope, as top_compliance states the law
+    dp1_dp1 = -(p[A_R] * v - q_i - q_d) * c1_slope / (c1 * c1)
+    track = passage_loss_slope(p[R_I0], p[R_I1], q_i)
+    plate = passage_loss_slope(p[R_D0], p[R_D1], q_d)
+    # reciprocals once: the column loop below is the variational equations' inner loop
+    per_track, per_plate, per_top, per_bottom = 1.0 / p[I_I], 1.0 / p[I_D], 1.0 / c1, 1.0 / p[C_2]
+    for j in range(phi.shape[1]):
+        d_p1, d_p2, d_qi, d_qd = phi[P1, j], phi[P2, j], phi[Q_I, j], phi[Q_D, j]
+        if not free:
+            d_qd = 0.0
+        out[Q_I, j] = (d_p1 - d_p2 - track * d_qi) * per_track
+        out[Q_D, j] = (d_p1 - d_p2 - plate * d_qd) * per_plate if free else 0.0
+        out[P1, j] = dp1_dp1 * d_p1 - (d_qi + d_qd) * per_top
+        out[P2, j] = (d_qi + d_qd) * per_bottom
+        out[V_D, j] = d_qd
 
 
 @_kernel

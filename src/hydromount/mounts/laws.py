@@ -5,6 +5,7 @@ A law module (:mod:`hydromount.mounts.fluid`, :mod:`hydromount.mounts.approximat
 signatures over its parameter vector ``p`` and its state vector ``y`` (modes: 0 free, 1 upper, 2 lower):
 
     rhs(p, y, mode, x, v, dy)        dy/dt at piston displacement x [m] and velocity v [m/s]
+    rhs_jacobian(p, y, mode, x, v, phi, out)  out = J phi, J = d(dy/dt)/dy over the periodic states
     transmitted_force(p, y, x, v)    F_T [N]
     gap(p, y), gap_length(p)         the plate's gap coordinate and the gap [m]
     pressing_force(p, y, mode)       contact force into the stop of ``mode`` [N] (+inf: never released)
@@ -66,6 +67,17 @@ def law_rhs(law, p, y, mode, x, v, dy):
         approximate.rhs(p, y, mode, x, v, dy)
     else:
         bushing.rhs(p, y, mode, x, v, dy)
+
+
+@register_jitable
+def law_rhs_jacobian(law, p, y, mode, x, v, phi, out):
+    """out = J phi, J = d(dy/dt)/dy over the law's periodic states (``phi``, ``out``: n_periodic x k)."""
+    if law == 0:
+        fluid.rhs_jacobian(p, y, mode, x, v, phi, out)
+    elif law == 1:
+        approximate.rhs_jacobian(p, y, mode, x, v, phi, out)
+    else:
+        bushing.rhs_jacobian(p, y, mode, x, v, phi, out)
 
 
 @register_jitable

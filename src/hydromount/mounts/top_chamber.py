@@ -70,6 +70,22 @@ def chamber_compliance(value, compliance: float, ratio: float, threshold: float,
     return compliance * stage_factor(value, ratio, threshold, blend) + gas * offset / (partial * partial)
 
 
+@register_jitable
+def chamber_compliance_with_slope(value, compliance: float, ratio: float, threshold: float, blend: float,
+                                  gas: float, offset: float):  # fmt: skip
+    """(c(s), dc/ds) of :func:`chamber_compliance` (scalars, one tanh for both), for the laws'
+    Jacobians: the walls' stage blend contributes -(ratio - 1) C (1 - tanh^2 u) / (2 blend), the gas
+    -2 V_g P / (s + P)^3 (0 where the partial pressure is floored)."""
+    th = np.tanh((value - threshold) / blend)
+    walls = compliance * (1.0 + (ratio - 1.0) * 0.5 * (1.0 - th))
+    walls_slope = -compliance * (ratio - 1.0) * 0.5 * (1.0 - th * th) / blend
+    partial = value + offset
+    floor = PARTIAL_PRESSURE_FLOOR * offset
+    if partial <= floor:
+        return walls + gas * offset / (floor * floor), walls_slope
+    return walls + gas * offset / (partial * partial), walls_slope - 2.0 * gas * offset / (partial * partial * partial)
+
+
 def _log_cosh(u):
     """ln cosh u, without overflow."""
     u = np.abs(u)

@@ -1,0 +1,82 @@
+"""Each law's analytic Jacobian (``rhs_jacobian``: J phi, the variational equations' rate) against central
+finite differences of its own right-hand side, at random states in both contact states, on the paper's
+mounts, on mounts with free gas and turbulent passages, and on parameters far from the paper's: a law
+edited without its Jacobian fails here."""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+import pytest
+
+from hydromount.mounts.laws import law_code, law_rhs, law_rhs_jacobian
+from hydromount.mounts.rig_models import rig_model
+from hydromount.params import load_mount
+
+AMPLITUDE_M = 1e-3
+
+
+@nb.njit(cache=False)
+def _rhs(law, p, y, mode, x, v, dy):
+    law_rhs(law, p, y, mode, x, v, dy)
+
+
+@nb.njit(cache=False)
+def _jacobian(law, p, y, mode, x, v, jac):
+    law_rhs_jacobian(law, p, y, mode, x, v, np.eye(jac.shape[0]), jac)  # J times the identity
+
+
+def _models():
+    fluid = load_mount("params/mount_D_fluid.yaml")
+    gassy = load_mount("params/mount_D_fluid_cavitating.yaml")
+    approximate = load_mount("params/mount_D_approximate.yaml")
+    flow_law = load_mount("params/mount_D_approximate_flow_law.yaml")
+    bushing = load_mount("params/bushing_example.yaml")
+    # far from the paper: a track 20x more turbulent, a chamber 10x stiffer, a plate 5x heavier
+    far = fluid.model_copy(
+        update={
+            "track_turbulent_resistance": 20 * fluid.track_turbulent_resistance,
+            "top_compliance": 0.1 * fluid.top_compliance,
+            "decoupler_inertance": 5 * fluid.decoupler_inertance,
+        }
+    )
+    return {
+        "fluid": fluid,
+        "fluid_gas": gassy,
+        "fluid_far": far,
+        "approximate": approximate,
+        "approximate_flow_law": flow_law,
+        "bushing": bushing,
+    }
+
+
+@pytest.mark.parametrize("name", list(_models()))
+@pytest.mark.parametrize("mode", [0, 1, 2])
+def test_jacobian_matches_finite_differences_of_the_rhs(name, mode):
+    model = rig_model(_models()[name], 2 * AMPLITUDE_M)
+    law, p = law_code(model), model.parameters
+    n, m = model.n_periodic, model.n_states
+    scale = model.state_scale(AMPLITUDE_M)
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        y = np.zeros(m)
+        y[:n] = scale[:n] * rng.uniform(-1.0, 1.0, n)
+        if model.gap_state is not None:  # the plate inside its gap
+            y[model.gap_state] = model.gap_state_top * rng.uniform(0.1, 0.9)
+        x, v = AMPLITUDE_M * rng.uniform(-1, 1), AMPLITUDE_M * 60.0 * rng.uniform(-1, 1)
+        analytic = np.zeros((n, n))
+        _jacobian(law, p, y, mode, x, v, analytic)
+        numeric = np.zeros((n, n))
+        for j in range(n):
+            step = 1e-6 * scale[j]
+            up, down = y.copy(), y.copy()
+            up[j] += step
+            down[j] -= step
+            f_up, f_down = np.zeros(m), np.zeros(m)
+            _rhs(law, p, up, mode, x, v, f_up)
+            _rhs(law, p, down, mode, x, v, f_down)
+            numeric[:, j] = (f_up[:n] - f_down[:n]) / (2 * step)
+        # each entry against the size of its row's rates per unit state (d rate_i / d y_j scaled)
+        row_scale = np.abs(numeric * scale[:n]).max(axis=1) + 1e-300
+        error = np.abs((analytic - numeric) * scale[:n]).max(axis=1) / row_scale
+        assert error.max() < 1e-6, (name, mode, error)

@@ -1,0 +1,89 @@
+"""The monodromy from the variational equations (``compiled.integrate_sensitivity``: the law's analytic
+Jacobian through the Runge-Kutta stages, the saltation matrix at every switch) against an independent
+method: central finite differences of the period map integrated at a much tighter tolerance, over
+orbits that switch (impacts, releases) in every model; and its multipliers do not move with the
+integration tolerance where those of the finite-difference monodromy do."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hydromount.analysis import compiled as cc
+from hydromount.analysis.shooting import CompiledRig
+from hydromount.mounts.rig_models import rig_model
+from hydromount.params import load_mount
+
+CASES = {
+    # (mount file, X p-p [m], f [Hz]): orbits with impacts and releases in every period
+    "fluid_2mm_10Hz": ("params/mount_D_fluid.yaml", 2e-3, 10.0),
+    "fluid_0.5mm_40Hz": ("params/mount_D_fluid.yaml", 0.5e-3, 40.0),
+    "fluid_gas_2mm_15Hz": ("params/mount_D_fluid_cavitating.yaml", 2e-3, 15.0),
+    "approximate_1mm_20Hz": ("params/mount_D_approximate.yaml", 1e-3, 20.0),
+    "approximate_flow_law_2mm_5Hz": ("params/mount_D_approximate_flow_law.yaml", 2e-3, 5.0),
+    "bushing_1mm_12Hz": ("params/bushing_example.yaml", 1e-3, 12.0),
+}
+
+
+def _period_map_sensitivity(rig, z0, mode, freq_hz, amplitude_m, relative_step):
+    """d P / d z0 over the periodic states by central differences of whole periods."""
+    n = rig.n_periodic
+    scale = rig.model.state_scale(amplitude_m)
+    columns = []
+    for j in range(n):
+        step = relative_step * scale[j]
+        ends = []
+        for sign in (1.0, -1.0):
+            z = z0.copy()
+            z[j] += sign * step
+            end, *_ = rig.run(z, mode, freq_hz, amplitude_m, 1)
+            ends.append(end[:n])
+        columns.append((ends[0] - ends[1]) / (2 * step))
+    return np.array(columns).T
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_variational_monodromy_matches_central_differences(case):
+    path, amplitude_pp_m, freq_hz = CASES[case]
+    model = rig_model(load_mount(path), amplitude_pp_m)
+    rig = CompiledRig(model)
+    orbit = rig.steady_state(freq_hz, amplitude_pp_m)
+    assert orbit.method == "shooting"
+    if model.gap_state is not None:  # the case exercises the saltation matrices
+        assert orbit.switches_per_period > 0
+    amplitude = 0.5 * amplitude_pp_m
+    n = rig.n_periodic
+    z0 = np.concatenate([orbit.state, [0.0, 0.0]])
+    z0[n:] = 0.0
+    mode = cc.MODE_CODES[orbit.mode]
+    phi = np.eye(n)
+    rig.run(z0, mode, freq_hz, amplitude, 1, sensitivity=phi)
+    # the oracle: the plain integrator at 1e-12, a step small against the orbit, large against its noise
+    tight = CompiledRig(model, rtol=1e-12)
+    # at a stop the gap coordinate and its rate are fixed: perturb only the states that are free there
+    free = [j for j in range(n) if mode == cc.FREE or j not in (model.gap_state, model.gap_rate_state)]
+    numeric = _period_map_sensitivity(tight, z0, mode, freq_hz, amplitude, 1e-6)
+    scale = model.state_scale(amplitude)[:n]
+    scaled = lambda m: m * scale[None, :] / scale[:, None]  # noqa: E731  (d(z_i/s_i) / d(z_j/s_j))
+    difference = np.abs(scaled(phi) - scaled(numeric))[:, free]
+    size = np.abs(scaled(numeric))[:, free].max()
+    assert difference.max() < 2e-4 * max(size, 1.0), (case, difference.max(), size)
+
+
+@pytest.mark.parametrize("amplitude_pp_m", [2e-3, 3e-3])
+def test_multipliers_do_not_move_with_the_integration_tolerance(amplitude_pp_m):
+    """At 1 Hz (about 2600 steps a period) the variational largest multiplier moves by less than 1e-3
+    between rtol 1e-8 and 1e-10; at 3 mm p-p the finite-difference one moves by more than 1e-2 (the
+    step-size control's noise over the long period, divided by the difference step), towards it."""
+    model = rig_model(load_mount("params/mount_D_fluid.yaml"), amplitude_pp_m)
+    largest = {}
+    for jacobian in ("variational", "finite_differences"):
+        for rtol in (1e-8, 1e-10):
+            orbit = CompiledRig(model, rtol=rtol, jacobian=jacobian).steady_state(1.0, amplitude_pp_m)
+            largest[jacobian, rtol] = orbit.largest_multiplier
+    assert abs(largest["variational", 1e-8] - largest["variational", 1e-10]) < 1e-3, largest
+    if amplitude_pp_m == 3e-3:
+        assert abs(largest["finite_differences", 1e-8] - largest["finite_differences", 1e-10]) > 1e-2, largest
+        assert abs(largest["finite_differences", 1e-10] - largest["variational", 1e-10]) < abs(
+            largest["finite_differences", 1e-8] - largest["variational", 1e-10]
+        ), largest
