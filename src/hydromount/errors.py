@@ -5,6 +5,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+MAX_REPORTED_ERRORS = 20
+"""Problems of one file reported one by one; the rest are counted (a file of a million unknown keys
+gets 20 lines and a count, not a million lines)."""
+
 
 class ParameterError(ValueError):
     """One problem in one parameter file: which file, which key, what is wrong."""
@@ -17,11 +21,21 @@ class ParameterError(ValueError):
 
 
 class ParameterErrors(ValueError):
-    """Every problem found in one file (usually one); ``str()`` gives one line per problem."""
+    """Every problem found in one file (usually one): the first :data:`MAX_REPORTED_ERRORS` in
+    ``errors``, how many more in ``omitted``; ``str()`` gives one line per problem and one for the count."""
 
-    def __init__(self, errors: list[ParameterError]):
-        self.errors = errors
-        super().__init__("\n".join(str(e) for e in errors))
+    def __init__(self, errors: list[ParameterError], omitted: int = 0):
+        self.errors = list(errors[:MAX_REPORTED_ERRORS])
+        self.omitted = omitted + max(0, len(errors) - MAX_REPORTED_ERRORS)
+        super().__init__("\n".join(self.lines()))
+
+    def lines(self) -> list[str]:
+        """One line per reported problem, then ``... and N more problems`` if some were left out."""
+        lines = [str(e) for e in self.errors]
+        if self.omitted:
+            where = self.errors[-1].path if self.errors else "input"
+            lines.append(f"{where}: ... and {self.omitted} more problems (the first {len(self.errors)} are listed)")
+        return lines
 
 
 class UsageError(Exception):

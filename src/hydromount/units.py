@@ -134,7 +134,14 @@ def to_si(text: object, dimension: str) -> float:
         raise UnitError(
             f"wrong unit in {text!r}: {match['unit']!r} is not a unit of {dimension} (expected e.g. '{si_unit}')"
         )
-    return float(ureg.Quantity(value, unit).to(target).magnitude)
+    try:
+        si_value = float(ureg.Quantity(value, unit).to(target).magnitude)
+    except (OverflowError, ArithmeticError):
+        si_value = math.inf
+    # A finite number can overflow in the conversion (1e308 kN/mm is inf N/m): checked again here.
+    if not math.isfinite(si_value):
+        raise UnitError(f"is not a finite number in SI: {text!r} is {si_value!r} {si_unit}")
+    return si_value
 
 
 def split_quantity(text: str) -> tuple[float, str]:

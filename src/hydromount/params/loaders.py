@@ -13,7 +13,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, ValidationError
 
-from hydromount.errors import ParameterError, ParameterErrors
+from hydromount.errors import MAX_REPORTED_ERRORS, ParameterError, ParameterErrors
 from hydromount.params.specs import (
     GROUND,
     MOUNT_NODE_NAMES,
@@ -72,11 +72,13 @@ def _validate(model: type[BaseModel], data: dict, path: Path, prefix: str = ""):
     try:
         return model.model_validate(data)
     except ValidationError as exc:
+        errors = exc.errors(include_url=False, include_input=False)
         problems = []
-        for error in exc.errors():
+        # Only the reported ones are described (the hint for an unknown key costs a fuzzy match).
+        for error in errors[:MAX_REPORTED_ERRORS]:
             key = ".".join(str(p) for p in (prefix, *error["loc"]) if p != "")
             problems.append(ParameterError(path, key, _describe(model, error)))
-        raise ParameterErrors(problems) from None
+        raise ParameterErrors(problems, omitted=len(errors) - len(problems)) from None
 
 
 # ---- loaders --------------------------------------------------------------------------------------

@@ -7,8 +7,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, model_validator
 
+from hydromount.params.ranges import in_range
 from hydromount.units import UnitError, to_si
 
 GROUND = "ground"
@@ -32,23 +33,13 @@ def _quantity(dimension: str):
     return BeforeValidator(parse)
 
 
-def _positive(value: float) -> float:
-    if not value > 0.0:
-        raise ValueError(f"must be positive, got {value:g} (SI)")
-    return value
-
-
-def _non_negative(value: float) -> float:
-    if not value >= 0.0:
-        raise ValueError(f"must not be negative, got {value:g} (SI)")
-    return value
-
-
-Mass_kg = Annotated[float, _quantity("mass"), AfterValidator(_positive)]
-Stiffness_N_per_m = Annotated[float, _quantity("stiffness"), AfterValidator(_positive)]
-Damping_Ns_per_m = Annotated[float, _quantity("damping"), AfterValidator(_non_negative)]
-Length_m = Annotated[float, _quantity("length")]
-PositiveLength_m = Annotated[float, _quantity("length"), AfterValidator(_positive)]
+# Every quantity is checked after its conversion to SI against the range of its kind
+# (:mod:`hydromount.params.ranges`): finite, and inside what a real vehicle or mount can have.
+Mass_kg = Annotated[float, _quantity("mass"), in_range("mass")]
+Stiffness_N_per_m = Annotated[float, _quantity("stiffness"), in_range("stiffness")]
+Damping_Ns_per_m = Annotated[float, _quantity("damping"), in_range("damping")]
+Length_m = Annotated[float, _quantity("length"), in_range("position")]
+PositiveLength_m = Annotated[float, _quantity("length"), in_range("length")]
 
 
 class _Frozen(BaseModel):
@@ -156,21 +147,15 @@ class StiffnessTableMountSpec(_Frozen):
     stiffness_table: StiffnessTable | None = None
 
 
-NonNegativeMass_kg = Annotated[float, _quantity("mass"), AfterValidator(_non_negative)]
-Area_m2 = Annotated[float, _quantity("area"), AfterValidator(_positive)]
-Pressure_Pa = Annotated[float, _quantity("pressure")]
-PositivePressure_Pa = Annotated[float, _quantity("pressure"), AfterValidator(_positive)]
-NonNegativeVolume_m3 = Annotated[float, _quantity("volume"), AfterValidator(_non_negative)]
-Compliance_m5_per_N = Annotated[float, _quantity("compliance"), AfterValidator(_positive)]
-Inertance_kg_per_m4 = Annotated[float, _quantity("inertance"), AfterValidator(_positive)]
-Resistance_Pa_s_per_m3 = Annotated[float, _quantity("resistance"), AfterValidator(_non_negative)]
-TurbulentResistance = Annotated[float, _quantity("turbulent_resistance"), AfterValidator(_non_negative)]
-
-
-def _at_least_one(value: float) -> float:
-    if not value >= 1.0:
-        raise ValueError(f"must be at least 1, got {value:g}")
-    return value
+NonNegativeMass_kg = Annotated[float, _quantity("mass"), in_range("mass_or_zero")]
+Area_m2 = Annotated[float, _quantity("area"), in_range("area")]
+Pressure_Pa = Annotated[float, _quantity("pressure"), in_range("gauge_pressure")]
+PositivePressure_Pa = Annotated[float, _quantity("pressure"), in_range("absolute_pressure")]
+NonNegativeVolume_m3 = Annotated[float, _quantity("volume"), in_range("volume_or_zero")]
+Compliance_m5_per_N = Annotated[float, _quantity("compliance"), in_range("compliance")]
+Inertance_kg_per_m4 = Annotated[float, _quantity("inertance"), in_range("inertance")]
+Resistance_Pa_s_per_m3 = Annotated[float, _quantity("resistance"), in_range("resistance")]
+TurbulentResistance = Annotated[float, _quantity("turbulent_resistance"), in_range("turbulent_resistance")]
 
 
 class FluidMountSpec(_Frozen):
@@ -197,7 +182,7 @@ class FluidMountSpec(_Frozen):
     piston_area: Area_m2
     top_compliance: Compliance_m5_per_N
     vacuum_pressure: Pressure_Pa
-    vacuum_compliance_ratio: Annotated[float, _quantity("dimensionless"), AfterValidator(_at_least_one)]
+    vacuum_compliance_ratio: Annotated[float, _quantity("dimensionless"), in_range("ratio_at_least_one")]
     bottom_compliance: Compliance_m5_per_N
     track_inertance: Inertance_kg_per_m4
     track_resistance: Resistance_Pa_s_per_m3
@@ -231,7 +216,7 @@ class ApproximateMountSpec(_Frozen):
     name: str
     source: str = ""
     fluid_model: str
-    b_de_scale: Annotated[float, _quantity("dimensionless"), AfterValidator(_positive)] = 1.0
+    b_de_scale: Annotated[float, _quantity("dimensionless"), in_range("scale")] = 1.0
     # How b_ie follows the fluid model's R_i(q) = R_i0 + R_i1 |q| (paper_notes.md, A13):
     # "describing_function": one constant at the nominal amplitude X (the paper's reading);
     # "flow_dependent": the same law, b_ie = A_r^2 (R_i0 + R_i1 A_r |x_ie'|).

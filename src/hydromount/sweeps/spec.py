@@ -23,6 +23,7 @@ from pydantic import AfterValidator, Field, model_validator
 from hydromount.params import ParameterError, ParameterErrors, load_mount, load_vehicle, read_yaml_mapping
 from hydromount.params.loaders import _validate
 from hydromount.params.specs import _Frozen
+from hydromount.sweeps.limits import WorkLimits, grid_size, work_problems
 from hydromount.units import UnitError, split_quantity
 
 TARGETS = ("mount", "vehicle")
@@ -41,13 +42,38 @@ def _positive_int(value: int) -> int:
     return value
 
 
-def _finite_positive_list(values: list[float]) -> list[float]:
+def _bounded(low: float, high: float, unit: str, why: str):
+    """A validator of one number [``unit``]: finite and within [low, high] (the range and its reason in the error)."""
+
+    def check(value: float) -> float:
+        if not (math.isfinite(value) and low <= value <= high):
+            raise ValueError(f"must be finite and within {low:g} to {high:g} {unit} ({why}), got {value!r}")
+        return value
+
+    return AfterValidator(check)
+
+
+def _distinct_list(values: list[float]) -> list[float]:
     if not values:
         raise ValueError("must list at least one value")
-    for v in values:
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"every value must be finite and positive, got {v!r}")
+    repeated = sorted({v for v in values if values.count(v) > 1})
+    if repeated:
+        raise ValueError(f"lists {', '.join(f'{v:g}' for v in repeated)} more than once")
     return values
+
+
+# Strict numbers: YAML's `true` is not a count, nor "5" a frequency. Every output setting has the range
+# of a rig test or a road record of a real vehicle (a motorcycle engine's mount at 1 kHz, a truck
+# engine's 100 kN shaking force), so that a typo cannot write inf into a table or run for days.
+_Count = Annotated[int, Field(strict=True), AfterValidator(_positive_int)]
+_Number = Annotated[float, Field(strict=True)]
+RigFrequency_Hz = Annotated[_Number, _bounded(0.1, 1000.0, "Hz", "a rig test's band")]
+RigAmplitude_pp_mm = Annotated[_Number, _bounded(1e-3, 100.0, "mm", "peak-to-peak, 1 um to 100 mm")]
+Force_N = Annotated[_Number, _bounded(1e-3, 1e6, "N", "1 mN to 1 MN")]
+Duration_s = Annotated[_Number, _bounded(1e-3, 3600.0, "s", "up to an hour of record")]
+SampleRate_Hz = Annotated[_Number, _bounded(1.0, 1e6, "Hz", "1 Hz to 1 MHz")]
+MAX_OUTPUT_FREQUENCIES = 1000
+"""Longest list of rig frequencies or amplitudes."""
 
 
 class GridAxis(_Frozen):
@@ -56,7 +82,7 @@ class GridAxis(_Frozen):
     values: list[str | float] | None = None
     start: str | float | None = None
     stop: str | float | None = None
-    num: Annotated[int, AfterValidator(_positive_int)] | None = None
+    num: _Count | None = None
     spacing: Literal["linear", "log"] = "linear"
 
     @model_validator(mode="after")
@@ -80,15 +106,18 @@ class RandomAxis(_Frozen):
 
 
 class RandomSampling(_Frozen):
-    samples: Annotated[int, AfterValidator(_positive_int)]
-    seed: int
+    samples: _Count
+    # numpy's generator takes any integer from 0 up; 2^64 - 1 is the largest its seed sequence mixes whole.
+    seed: Annotated[int, Field(strict=True, ge=0, le=2**64 - 1)]
 
 
 class DynamicStiffnessOutput(_Frozen):
     """|K*| and loss angle on the rig at every (amplitude, frequency)."""
 
-    amplitudes_pp_mm: Annotated[list[float], AfterValidator(_finite_positive_list)]
-    freqs_hz: Annotated[list[float], AfterValidator(_finite_positive_list)]
+    amplitudes_pp_mm: Annotated[
+        list[RigAmplitude_pp_mm], Field(max_length=MAX_OUTPUT_FREQUENCIES), AfterValidator(_distinct_list)
+    ]
+    freqs_hz: Annotated[list[RigFrequency_Hz], Field(max_length=MAX_OUTPUT_FREQUENCIES), AfterValidator(_distinct_list)]
 
 
 class ModesOutput(_Frozen):
@@ -103,7 +132,7 @@ class ModesOutput(_Frozen):
 
     A linear mount (rubber, quasi-linear) is used as it is."""
 
-    amplitude_pp_mm: float | None = Field(default=None, gt=0)
+    amplitude_pp_mm: RigAmplitude_pp_mm | None = None
     network: Literal["quasi_linear_estimate", "linearised"] = "quasi_linear_estimate"
 
 
@@ -111,13 +140,13 @@ class TransmittedForceOutput(_Frozen):
     """Peak and fundamental of F_T (Eq. 15) under a harmonic engine force, over the last
     ``periods`` whole periods of a record from rest."""
 
-    force_amplitude_n: float = Field(default=1000.0, gt=0)
-    freq_hz: float = Field(default=10.0, gt=0)
-    duration_s: float = Field(default=4.0, gt=0)
-    periods: Annotated[int, AfterValidator(_positive_int)] = 10
+    force_amplitude_n: Force_N = 1000.0
+    freq_hz: RigFrequency_Hz = 10.0
+    duration_s: Duration_s = 4.0
+    periods: Annotated[_Count, Field(le=100_000)] = 10
     # 100 samples a period of 10 Hz: the peak read off the samples is within 0.05 % of the one at
     # twice the rate, and the fundamental within 0.03 % (measured at the example sweep's first point).
-    sample_rate_hz: float = Field(default=1000.0, gt=0)
+    sample_rate_hz: SampleRate_Hz = 1000.0
 
     @model_validator(mode="after")
     def _fits(self):
@@ -157,9 +186,10 @@ class SweepFile(_Frozen):
     mounts: dict[Annotated[str, Field(pattern=r"^[A-Za-z0-9_-]+$")], str] = Field(min_length=1)
     sampling: Literal["grid"] | RandomSampling = "grid"
     parameters: dict[Annotated[str, AfterValidator(_parameter_name)], GridAxis | RandomAxis] = Field(min_length=1)
-    chunk_size: Annotated[int, AfterValidator(_positive_int)]
+    chunk_size: _Count
     solver: Literal["shooting", "reference"] = "shooting"
     outputs: Outputs
+    work_limits: WorkLimits = WorkLimits()
 
 
 @dataclass(frozen=True)
@@ -261,7 +291,8 @@ class Sweep:
                 [
                     ParameterError(self.path, "parameters", f"{self.describe(point)}: {e.path}: {e.key}: {e.problem}")
                     for e in exc.errors
-                ]
+                ],
+                exc.omitted,
             ) from None
 
 
@@ -346,6 +377,11 @@ def load_sweep(path: Path | str) -> Sweep:
     path = Path(path)
     spec = _validate(SweepFile, read_yaml_mapping(path), path)
     random = isinstance(spec.sampling, RandomSampling)
+    # The work is counted before any axis is expanded (num: 1e9 would allocate gigabytes).
+    per_mount = spec.sampling.samples if random else grid_size(list(spec.parameters.values()))
+    problems = work_problems(per_mount * len(spec.mounts), spec.outputs, spec.work_limits)
+    if problems:
+        raise ParameterErrors([ParameterError(path, key, problem) for key, problem in problems])
     for key, relative in [("vehicle", spec.vehicle), *((f"mounts.{k}", v) for k, v in spec.mounts.items())]:
         if not (path.parent / relative).is_file():
             raise ParameterErrors([ParameterError(path, key, f"no such file: {(path.parent / relative).resolve()}")])
@@ -356,13 +392,15 @@ def load_sweep(path: Path | str) -> Sweep:
 def validate_points(sweep: Sweep, points=None) -> None:
     """Load every point's vehicle and mount (all of them by default); raise every problem found."""
     problems: list[ParameterError] = []
+    omitted = 0
     for point in sweep.points if points is None else points:
         try:
             sweep.load(point)
         except ParameterErrors as exc:
             problems += exc.errors
+            omitted += exc.omitted
     if problems:
-        raise ParameterErrors(problems)
+        raise ParameterErrors(problems, omitted)
 
 
 def point_table(sweep: Sweep):
