@@ -108,20 +108,47 @@ def paper_option(p: argparse.ArgumentParser) -> None:
     p.add_argument("--paper", default=str(PAPER_RESULTS_FILE), help="paper results file (default: %(default)s)")
 
 
+MAX_FREQUENCIES = 20_000
+"""Frequencies (times amplitudes, on the rig) one command computes by default: the paper's finest grid
+has 981; a fluid mount takes 10-100 ms a rig solve, so the limit is minutes, not hours. ``--max-frequencies``
+raises it."""
+MAX_RECORD_SAMPLES = 1_000_000
+"""Samples of one time record by default (the paper's records have 4000); ``--max-samples`` raises it."""
+
+
 def freq_options(p: argparse.ArgumentParser, fmin: float = 1.0, fmax: float = 50.0, step: float = 0.05) -> None:
     p.add_argument("--freq-min-hz", type=float, default=fmin, help="lowest frequency [Hz] (default: %(default)s)")
     p.add_argument("--freq-max-hz", type=float, default=fmax, help="highest frequency [Hz] (default: %(default)s)")
     p.add_argument("--freq-step-hz", type=float, default=step, help="resolution [Hz] (default: %(default)s)")
+    p.add_argument(
+        "--max-frequencies",
+        type=int,
+        default=MAX_FREQUENCIES,
+        help="work limit: most frequencies (x amplitudes) computed (default: %(default)s)",
+    )
 
 
-def frequencies(args):
-    """The frequency grid of :func:`freq_options`."""
+def frequencies(args, per_frequency: int = 1):
+    """The frequency grid of :func:`freq_options`, refused before it is built if it has more than
+    ``--max-frequencies`` frequencies (``per_frequency`` solves each, e.g. the rig's amplitudes)."""
+    import math
+
     from hydromount.studies.responses import frequency_grid
 
+    option = "--freq-min-hz/--freq-max-hz/--freq-step-hz"
+    values = (args.freq_min_hz, args.freq_max_hz, args.freq_step_hz)
+    if all(math.isfinite(v) for v in values) and args.freq_step_hz > 0 and args.freq_max_hz > args.freq_min_hz:
+        count = math.floor((args.freq_max_hz - args.freq_min_hz) / args.freq_step_hz + 1e-9) + 1
+        if count * per_frequency > args.max_frequencies:
+            times = f" x {per_frequency} amplitudes = {count * per_frequency}" if per_frequency > 1 else ""
+            raise UsageError(
+                f"{option}: {count} frequencies{times} exceed the work limit of {args.max_frequencies} "
+                "(--max-frequencies raises it)"
+            )
     try:
-        return frequency_grid(args.freq_min_hz, args.freq_max_hz, args.freq_step_hz)
+        return frequency_grid(*values)
     except ValueError as exc:
-        raise UsageError(f"--freq-min-hz/--freq-max-hz/--freq-step-hz: {exc}") from None
+        raise UsageError(f"{option}: {exc}") from None
 
 
 def force_record_options(p: argparse.ArgumentParser) -> None:
@@ -133,6 +160,12 @@ def force_record_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sample-rate-hz", type=float, default=200.0, help="sampling rate [Hz] (default: %(default)s)")
     p.add_argument(
         "--window", default="end_taper", help="end_taper (Fig. 9), rectangular or hann (default: %(default)s)"
+    )
+    p.add_argument(
+        "--max-samples",
+        type=int,
+        default=MAX_RECORD_SAMPLES,
+        help="work limit: most samples in the record (default: %(default)s)",
     )
 
 
@@ -154,6 +187,12 @@ def force_and_record(args):
         raise UsageError(f"--force-freq-hz {exc}") from None
     if args.window not in WINDOWS:
         raise UsageError(f"--window: one of {', '.join(WINDOWS)}")
+    samples = args.duration_s * args.sample_rate_hz
+    if samples > args.max_samples:
+        raise UsageError(
+            f"--duration-s/--sample-rate-hz: {args.duration_s:g} s x {args.sample_rate_hz:g} Hz = "
+            f"{samples:.0f} samples exceed the work limit of {args.max_samples} (--max-samples raises it)"
+        )
     try:
         settings.times_s()
     except ValueError as exc:

@@ -7,7 +7,9 @@ import sys
 
 from hydromount.cli import modal, replication, rig, sweeps, vehicle
 from hydromount.cli.common import EXIT_BAD_INPUT
+from hydromount.cli.outputs import check_outputs
 from hydromount.errors import ParameterErrors, UsageError
+from hydromount.failures import EXIT_NUMERICAL_FAILURE, describe_failure, show_traceback
 
 THEN = "--then"
 """Separates commands run one after the other in one process: ``hydromount A ... --then B ...`` is
@@ -83,12 +85,36 @@ def main(argv: list[str] | None = None) -> int:
 
 def _run(args) -> int:
     try:
+        check_outputs(args)
         args.run(args)
     except ParameterErrors as exc:
-        for error in exc.errors:
-            print(f"error: {error}", file=sys.stderr)
+        for line in exc.lines():
+            print(f"error: {line}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except OSError as exc:  # an output that cannot be written after all (disk full, permissions changed)
+        where = exc.filename or "output"
+        print(f"error: {where}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except Exception as exc:  # noqa: BLE001 - valid input on which the computation failed: one line, not a Traceback
+        if show_traceback():
+            raise
+        print(f"error: {describe_failure(exc, _inputs_of(args))}", file=sys.stderr)
+        return EXIT_NUMERICAL_FAILURE
     return 0
+
+
+def _inputs_of(args) -> str:
+    """``hydromount <command>`` and the parameter files it read, for a failure's message."""
+    command = " ".join(str(getattr(args, k)) for k in ("command", "sweep_command") if getattr(args, k, None))
+    files = [
+        str(value)
+        for key in ("sweep", "vehicle", "mount")
+        for value in (
+            [getattr(args, key, None)] if not isinstance(getattr(args, key, None), list) else getattr(args, key)
+        )
+        if value
+    ]
+    return f"hydromount {command}" + (f" ({', '.join(str(f) for f in files)})" if files else "")

@@ -36,7 +36,7 @@ def cmd_stiffness(args) -> None:
     from hydromount.params import load_mount
     from hydromount.studies.responses import check_not_a_table, stiffness_table
 
-    freq_hz = frequencies(args)
+    freq_hz = frequencies(args, per_frequency=max(1, len(args.amplitude_pp_mm)))
     spec = load_mount(args.mount)
     check_not_a_table(spec, args.mount)
     finite_positive("--amplitude-pp-mm", *args.amplitude_pp_mm)
