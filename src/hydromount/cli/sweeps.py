@@ -19,7 +19,34 @@ def _log(line: str) -> None:
 def _sweep(args):
     from hydromount.sweeps.spec import load_sweep
 
-    return load_sweep(args.sweep)
+    sweep = load_sweep(args.sweep)
+    out = getattr(args, "out", None)
+    if out and args.sweep_command in ("chunk", "gather", "run"):
+        _refuse_another_sweeps_table(Path(out), sweep.name)
+    return sweep
+
+
+def _refuse_another_sweeps_table(out: Path, name: str) -> None:
+    """Refuse to replace a table of another sweep (two sweeps into one --out replaced each other
+    silently); the same sweep's older table is replaced (as after an edit of the sweep file)."""
+    import csv
+
+    from hydromount.errors import UsageError
+    from hydromount.sweeps.provenance import PROVENANCE_COLUMN
+
+    if not out.is_file():
+        return
+    try:
+        with out.open(newline="", encoding="utf-8") as handle:
+            row = next(csv.DictReader(handle), None)
+    except (OSError, UnicodeDecodeError, csv.Error):
+        return  # not a table of ours: replaced as any other output would be
+    other = (row or {}).get(PROVENANCE_COLUMN) or ""
+    if other and other.split("@", 1)[0] != name:
+        raise UsageError(
+            f"--out {out}: holds sweep {other.split('@', 1)[0]!r}'s results, not {name!r}'s; "
+            "give another --out or delete it first"
+        )
 
 
 def cmd_plan(args) -> None:
@@ -33,9 +60,12 @@ def cmd_plan(args) -> None:
 
 
 def cmd_chunk(args) -> None:
+    from hydromount.errors import UsageError
     from hydromount.sweeps.chunks import ChunkFailed, run_chunk
 
     sweep = _sweep(args)
+    if not 0 <= args.chunk < sweep.chunk_count:
+        raise UsageError(f"--chunk {args.chunk}: {sweep.path} has chunks 0 to {sweep.chunk_count - 1}")
     try:
         run_chunk(sweep, args.chunk, args.out, _log, args.progress)
     except ChunkFailed as exc:

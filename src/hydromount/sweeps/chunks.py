@@ -18,8 +18,11 @@ from pathlib import Path
 
 import pandas as pd
 
+from hydromount.errors import ParameterErrors
+from hydromount.failures import describe_failure, show_traceback
 from hydromount.io import atomic_path, write_csv
 from hydromount.sweeps.evaluate import evaluate_point
+from hydromount.sweeps.provenance import PROVENANCE_COLUMN, sweep_provenance
 from hydromount.sweeps.spec import Sweep, point_table
 
 POINT_COLUMNS = ("point_id", "mount")
@@ -54,6 +57,7 @@ def run_chunk(
     description and the reason. ``progress_file`` (JSON: done, total, started, updated) is rewritten
     after each point for :func:`sweep_status`."""
     points = sweep.chunk(index)
+    provenance = sweep_provenance(sweep)  # before the work: what the rows are computed from
     progress_path = Path(progress_file) if progress_file else None
     started = time.time()
     frames, failures = [], []
@@ -65,10 +69,15 @@ def run_chunk(
             vehicle, spec = sweep.load(point)
             rows = evaluate_point(vehicle, spec, sweep.spec.outputs, sweep.spec.solver)
         except Exception as exc:  # every failure is reported with its point, then the chunk fails
-            reason = f"{type(exc).__name__}: {exc}"
-            failures.append(f"{sweep.describe(point)}: {reason}")
-            log(f"FAILED {sweep.describe(point)}: {reason}")
-            log(traceback.format_exc().rstrip())
+            # One line: the point (its values), the sweep file, what failed and the likely cause.
+            if isinstance(exc, ParameterErrors):  # a file changed since planning: bad input, not the solver
+                reason = "; ".join(exc.lines())  # each names the sweep file, the point and the parameter file
+            else:
+                reason = describe_failure(exc, f"{sweep.describe(point)} of {sweep.path}")
+            failures.append(reason)
+            log(f"FAILED {reason}")
+            if show_traceback():
+                log(traceback.format_exc().rstrip())
         else:
             frame = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
             frame.insert(0, "mount", point.mount)
@@ -81,6 +90,7 @@ def run_chunk(
     if failures:
         raise ChunkFailed(f"chunk {index}: {len(failures)} of {len(points)} points failed:\n" + "\n".join(failures))
     table = pd.concat(frames, ignore_index=True)
+    table[PROVENANCE_COLUMN] = provenance
     write_csv(table, out)
     return table
 
@@ -89,8 +99,9 @@ def _expected_ids(sweep: Sweep, index: int) -> list[int]:
     return [p.point_id for p in sweep.chunk(index)]
 
 
-def read_chunk(sweep: Sweep, index: int, path: Path | str) -> pd.DataFrame:
-    """A chunk file, refused unless it holds exactly the chunk's points."""
+def read_chunk(sweep: Sweep, index: int, path: Path | str, provenance: str | None = None) -> pd.DataFrame:
+    """A chunk file, refused unless it holds exactly the chunk's points, computed from the sweep's
+    current points and parameter files (:func:`~hydromount.sweeps.provenance.sweep_provenance`)."""
     path = Path(path)
     if not path.is_file():
         raise IncompleteSweep(f"{path}: chunk {index} has not been computed")
@@ -98,9 +109,16 @@ def read_chunk(sweep: Sweep, index: int, path: Path | str) -> pd.DataFrame:
         table = pd.read_csv(path, keep_default_na=False, na_values=[""])
     except (pd.errors.EmptyDataError, pd.errors.ParserError) as exc:
         raise IncompleteSweep(f"{path}: chunk {index} is not a readable table ({exc})") from None
-    missing_columns = [c for c in (*POINT_COLUMNS, *RESULT_COLUMNS) if c not in table.columns]
+    missing_columns = [c for c in (*POINT_COLUMNS, *RESULT_COLUMNS, PROVENANCE_COLUMN) if c not in table.columns]
     if missing_columns:
         raise IncompleteSweep(f"{path}: chunk {index}: missing columns {', '.join(missing_columns)}")
+    expected_provenance = provenance or sweep_provenance(sweep)
+    found_provenance = sorted(set(table[PROVENANCE_COLUMN].astype(str)))
+    if found_provenance != [expected_provenance]:
+        raise IncompleteSweep(
+            f"{path}: chunk {index} is stale: computed from {', '.join(found_provenance)}, but {sweep.path} and its "
+            f"parameter files are now {expected_provenance}; delete the chunk to recompute it"
+        )
     expected = set(_expected_ids(sweep, index))
     found = set(table["point_id"].astype(int))
     if found != expected:
@@ -114,7 +132,8 @@ def gather(sweep: Sweep, chunk_files: Sequence[Path | str]) -> pd.DataFrame:
     """One tidy table of every point: the point's parameters, then its output rows."""
     if len(chunk_files) != sweep.chunk_count:
         raise IncompleteSweep(f"{sweep.path}: {sweep.chunk_count} chunks, got {len(chunk_files)} files")
-    results = pd.concat([read_chunk(sweep, k, f) for k, f in enumerate(chunk_files)], ignore_index=True)
+    provenance = sweep_provenance(sweep)
+    results = pd.concat([read_chunk(sweep, k, f, provenance) for k, f in enumerate(chunk_files)], ignore_index=True)
     points = point_table(sweep).drop(columns=["chunk"])
     table = points.merge(results.drop(columns=["mount"]), on="point_id", how="right", validate="one_to_many")
     return table.sort_values("point_id", kind="stable").reset_index(drop=True)
