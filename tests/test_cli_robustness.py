@@ -110,3 +110,25 @@ def test_a_solver_failure_on_valid_input_is_one_line_with_the_file_and_exit_1(
     line = _error(capsys)
     assert line.startswith(f"error: hydromount stiffness ({FLUID_FILE}): computation failed: {type(exc).__name__}")
     assert cause in line and not out.exists()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("change", ["top_compliance: 1e-16 m^5/N", "track_inertance: 1 kg/m^4"])
+def test_a_mount_too_stiff_for_the_solver_is_refused_within_the_step_limit(tmp_path, capsys, change):
+    """Values inside the ranges that made the rig run for hours a frequency hit the step limit in seconds."""
+    import re
+    import time
+
+    key = change.split(":")[0]
+    text, count = re.subn(rf"^{key}:.*$", change, FLUID_FILE.read_text(), flags=re.MULTILINE)
+    assert count == 1
+    mount = tmp_path / "stiff.yaml"
+    mount.write_text(text)
+    out = tmp_path / "k.csv"
+    started = time.monotonic()
+    command = ["stiffness", "--mount", str(mount), "--freq-min-hz", "5", "--freq-max-hz", "10", "--freq-step-hz", "5"]
+    assert main([*command, "--out", str(out)]) == EXIT_BAD_INPUT
+    assert time.monotonic() - started < 60
+    line = _error(capsys)
+    assert line.startswith(f"error: {mount}: more than 200000 integration steps a period at 5 Hz"), line
+    assert not out.exists()

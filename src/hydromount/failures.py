@@ -17,6 +17,8 @@ def likely_cause(exc: BaseException) -> str:
     """A short guess at why ``exc`` happened, for the one-line error."""
     text = str(exc).lower()
     name = type(exc).__name__
+    if name == "StepLimitError":
+        return "the model is too stiff for the explicit solver at these parameter values"
     if "step size" in text or "required step" in text:
         return "the integrator cannot follow the response: parameters far apart in scale make the model too stiff"
     if isinstance(exc, (OverflowError, FloatingPointError)) or "overflow" in text:

@@ -132,6 +132,20 @@ def _mount_offset(system, idx):
 
 
 # Dormand-Prince 5(4) tableau.
+MAX_STEPS_PER_PERIOD = 200_000
+"""Work limit of the rig's integration: steps (accepted or rejected) per period of the excitation. The
+mounts of params/ need at most about 4,200 on the Fig. 8 grid (mount D with free gas; the limit that
+still passes, found by bisection); a chamber compliance of 1e-16 m^5/N or an inertance of 1 kg/m^4
+needs so many more that it would take hours a frequency, and is refused within seconds instead."""
+MAX_STEPS_PER_SECOND = 20_000_000
+"""Work limit of the vehicle's integration: steps per second of simulated time."""
+
+
+class StepLimitError(RuntimeError):
+    """The integration took more steps than its work limit: the model is too stiff for the explicit
+    method at these parameter values."""
+
+
 _C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
 _A = np.array(
     [
@@ -174,7 +188,7 @@ def _event_value(system, law, p, idx, z, mode):
 @nb.njit(**_cache)
 def integrate(
     system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx,
-    t0, t1, z0, mode0, rtol, atol, h0, sample_t, samples, sample_modes, max_switches, loss_index,
+    t0, t1, z0, mode0, rtol, atol, h0, sample_t, samples, sample_modes, max_switches, loss_index, max_steps,
 ):  # fmt: skip
     """Integrate from t0 to t1; returns (z1, mode1, h_last, switches, impact_loss, status).
 
@@ -182,7 +196,8 @@ def integrate(
     the step's Hermite interpolant. ``loss_index`` >= 0: a state (with zero rate) that accumulates
     the impact losses, so that the samples carry them. status: 0 ok, 1 too many switches, 2 step
     size underflow, 3 the plate is outside its gap (a free start beyond a stop, or a release straight
-    into it)."""
+    into it), 4 more than ``max_steps`` steps (accepted or rejected): a work limit, so that parameters
+    that make the model too stiff for an explicit method fail in seconds instead of running for hours."""
     n_z = z0.shape[0]
     z = z0.copy()
     mode = mode0
@@ -204,11 +219,15 @@ def integrate(
         if a_start > slack or b_start < -slack:
             return z, mode, h, switches, impact_loss, 3
     system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
+    steps = 0
     while t < t1:
         if h > t1 - t:
             h = t1 - t
         if h < 1e-14 * max(span, 1.0):
             return z, mode, h, switches, impact_loss, 2
+        steps += 1
+        if steps > max_steps:
+            return z, mode, h, switches, impact_loss, 4
         # One Dormand-Prince step (k[0] holds f(t, z), FSAL).
         for stage in range(1, 7):
             for i in range(n_z):
@@ -364,7 +383,7 @@ def warm_up() -> None:
             sample_t = np.array([0.0, 1e-4])
             samples, modes = np.zeros((2, n_z)), np.zeros(2, dtype=np.int64)
             integrate(system, law, p, drive, one, one, np.ones(1), np.ones(1), one, idx, 0.0, 1e-4, z, FREE, 1e-6,
-                      np.ones(n_z), 0.0, sample_t, samples, modes, 10, -1)  # fmt: skip
+                      np.ones(n_z), 0.0, sample_t, samples, modes, 10, -1, 10**6)  # fmt: skip
             sample_rates(system, law, p, drive, one, one, np.ones(1), np.ones(1), one, idx, sample_t, samples, modes,
                          np.zeros((2, n_z)), np.zeros(2))  # fmt: skip
         states, xs = np.zeros((2, n_mount)), np.zeros(2)

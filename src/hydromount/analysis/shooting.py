@@ -149,7 +149,7 @@ class CompiledRig:
             cc.RIG, self.law, self.p, drive, _EMPTY2, _EMPTY2, _EMPTY1, _EMPTY1, _EMPTY2, self._idx,
             t0, t0 + periods * period, np.asarray(z0, dtype=float), mode, self.rtol,
             self._atol(amplitude_m, period), self._h, sample_t, samples, sample_modes,
-            int(np.ceil(self.max_switches * periods)), -1,
+            int(np.ceil(self.max_switches * periods)), -1, int(cc.MAX_STEPS_PER_PERIOD * max(1.0, np.ceil(periods))),
         )  # fmt: skip
         if status == 1:
             raise SwitchingError(
@@ -160,6 +160,12 @@ class CompiledRig:
             raise RuntimeError(f"step size underflow at {freq_hz:g} Hz, X = {2e3 * amplitude_m:g} mm p-p")
         if status == 3:
             raise OutOfGapError(f"the plate left its gap at {freq_hz:g} Hz, X = {2e3 * amplitude_m:g} mm p-p")
+        if status == 4:
+            raise cc.StepLimitError(
+                f"more than {cc.MAX_STEPS_PER_PERIOD} integration steps a period at {freq_hz:g} Hz, "
+                f"X = {2e3 * amplitude_m:g} mm p-p: the mount's parameters make its fastest motion far faster than "
+                "the excitation (too stiff for the explicit solver); check its compliances and inertances"
+            )
         self._h = h
         self.periods_integrated += int(np.ceil(periods))
         return z, mode, switches, loss, samples, sample_modes

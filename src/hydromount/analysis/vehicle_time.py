@@ -333,14 +333,20 @@ def compiled_time_response(
         inside = np.flatnonzero((t_s >= start) & ((t_s < end) | last))
         chunk_samples = np.zeros((inside.size, z.size))
         chunk_modes = np.zeros(inside.size, dtype=np.int64)
+        max_steps = max(100_000, int(cc.MAX_STEPS_PER_SECOND * (end - start)))
         z, mode, h, count, _, status = cc.integrate(
             cc.VEHICLE, law, p, drive, *arrays, start, end, z, mode, rtol, atol, h, t_s[inside],
-            chunk_samples, chunk_modes, max_switches, loss_index,
+            chunk_samples, chunk_modes, max_switches, loss_index, max_steps,
         )  # fmt: skip
         if status == 1:
             raise SwitchingError(f"more than {max_switches} decoupler switches before t = {end:.6g} s")
         if status == 2:
             raise RuntimeError(f"step size underflow before t = {end:.6g} s")
+        if status == 4:
+            raise cc.StepLimitError(
+                f"more than {cc.MAX_STEPS_PER_SECOND} integration steps a simulated second before t = {end:.6g} s: "
+                "the mount's parameters make the model too stiff for the explicit solver"
+            )
         samples[inside], sample_modes[inside] = chunk_samples, chunk_modes
         switches += count
         if progress is not None:

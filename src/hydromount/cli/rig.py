@@ -20,13 +20,14 @@ from hydromount.studies.solvers import RIG_SOLVERS, WAVEFORM_SOLVERS
 
 def _rig_errors(run, mount_file: str):
     """Run a rig study; a model that does not settle or chatters is a clear error, not a traceback."""
+    from hydromount.analysis.compiled import StepLimitError
     from hydromount.analysis.hybrid import SwitchingError
     from hydromount.analysis.rig import NotPeriodicError
     from hydromount.analysis.shooting import OutOfGapError
 
     try:
         return run()
-    except (NotPeriodicError, SwitchingError, OutOfGapError) as exc:
+    except (NotPeriodicError, SwitchingError, OutOfGapError, StepLimitError) as exc:
         raise UsageError(f"{mount_file}: {exc}") from None
 
 
