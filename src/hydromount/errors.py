@@ -15,9 +15,11 @@ class ParameterError(ValueError):
 
     def __init__(self, path: Path | str, key: str, problem: str):
         self.path = str(path)
-        self.key = key
-        self.problem = problem
-        super().__init__(f"{self.path}: {key}: {problem}" if key else f"{self.path}: {problem}")
+        # One problem, one line: a key or a message holding a newline or a control character (a
+        # fuzzed key '\n\n ') is shown quoted, as Python writes it.
+        self.key = key if key.isprintable() else repr(key)
+        self.problem = problem if problem.isprintable() else " ".join(repr(problem).split())
+        super().__init__(f"{self.path}: {self.key}: {self.problem}" if key else f"{self.path}: {self.problem}")
 
 
 class ParameterErrors(ValueError):
