@@ -4,6 +4,7 @@
 # also works inside the conda environment of envs/ without installing the package.
 import shlex
 import sys
+from pathlib import Path
 
 from snakemake.settings.types import DeploymentMethod
 from snakemake.utils import min_version, validate
@@ -41,6 +42,17 @@ HYDROMOUNT = '"$HYDROMOUNT_PYTHON" -m hydromount'
 
 # The config's inputs, the report's layout and the helpers of the rules.
 include: "rules/common.smk"
+
+
+# A run killed hard leaves Snakemake's lock behind: removed here, before Snakemake locks the directory,
+# when no other Snakemake runs in it, so that rerunning the same command resumes (src/hydromount/workflow_lock.py).
+if workflow.is_main_process:
+    from hydromount.workflow_lock import remove_stale_locks
+
+    if remove_stale_locks(Path.cwd()):
+        print("Removed the lock of an earlier run that was killed (no other Snakemake runs here).", file=sys.stderr)
+
+
 # Tables 1, 3, 4 and Figs. 2-3: the models and the vehicle's modes.
 include: "rules/modal.smk"
 # Figs. 7-8: mount D on the rig (before Fig. 4, which reads its stiffness).

@@ -98,6 +98,9 @@ def _run(args) -> int:
         where = exc.filename or "output"
         print(f"error: {where}: {exc.strerror or exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("error: interrupted; nothing written (every output is written whole or not at all)", file=sys.stderr)
+        return 130
     except Exception as exc:  # noqa: BLE001 - valid input on which the computation failed: one line, not a Traceback
         if show_traceback():
             raise

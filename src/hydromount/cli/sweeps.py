@@ -10,6 +10,8 @@ import sys
 from pathlib import Path
 
 EXIT_FAILED = 1
+EXIT_INTERRUPTED = 130
+"""128 + SIGINT, as a shell reports a command stopped by Ctrl-C."""
 
 
 def _log(line: str) -> None:
@@ -61,7 +63,7 @@ def cmd_plan(args) -> None:
 
 def cmd_chunk(args) -> None:
     from hydromount.errors import UsageError
-    from hydromount.sweeps.chunks import ChunkFailed, run_chunk
+    from hydromount.sweeps.chunks import ChunkFailed, ChunkInterrupted, run_chunk
 
     sweep = _sweep(args)
     if not 0 <= args.chunk < sweep.chunk_count:
@@ -71,6 +73,9 @@ def cmd_chunk(args) -> None:
     except ChunkFailed as exc:
         _log(f"error: {exc}")
         raise SystemExit(EXIT_FAILED) from None
+    except ChunkInterrupted as exc:
+        _log(f"error: {args.sweep}: chunk {args.chunk} interrupted by {exc}; nothing written")
+        raise SystemExit(EXIT_INTERRUPTED) from None
 
 
 def cmd_gather(args) -> None:

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import time
 import traceback
 from collections.abc import Callable, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 
 import pandas as pd
@@ -31,6 +33,37 @@ RESULT_COLUMNS = ("output", "amplitude_pp_mm", "freq_hz", "mode", "quantity", "u
 
 class ChunkFailed(RuntimeError):
     """One or more points of a chunk failed; the message names them."""
+
+
+class ChunkInterrupted(BaseException):
+    """The chunk was stopped by SIGINT (Ctrl-C) or SIGTERM: no chunk file is written (the chunk stays
+    incomplete, and is computed again by the next run). A BaseException, as KeyboardInterrupt is, so
+    that no ``except Exception`` on the way turns it into a failed point."""
+
+
+@contextmanager
+def _stop_on_signals():
+    """While computing: SIGINT and SIGTERM raise :class:`ChunkInterrupted` at once, and set a flag
+    that the loop checks too (an interrupt that a library converted into an ordinary exception is
+    still an interrupt, not a failed point). A signal the caller ignores (SIG_IGN) stays ignored."""
+    state = {"signal": None}
+
+    def stop(number, frame):
+        state["signal"] = signal.Signals(number).name
+        raise ChunkInterrupted(state["signal"])
+
+    previous = {}
+    for number in (signal.SIGINT, signal.SIGTERM):
+        try:
+            if signal.getsignal(number) is not signal.SIG_IGN:
+                previous[number] = signal.signal(number, stop)
+        except ValueError:  # not the main thread: signals stay as they are
+            pass
+    try:
+        yield state
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 class IncompleteSweep(ValueError):
@@ -60,15 +93,36 @@ def run_chunk(
     provenance = sweep_provenance(sweep)  # before the work: what the rows are computed from
     progress_path = Path(progress_file) if progress_file else None
     started = time.time()
-    frames, failures = [], []
     _write_progress(progress_path, 0, len(points), started)
     where = f" in SLURM job {os.environ['SLURM_JOB_ID']}" if "SLURM_JOB_ID" in os.environ else ""
     log(f"chunk {index} of {sweep.name}: {len(points)} points ({points[0].point_id}-{points[-1].point_id}){where}")
+    with _stop_on_signals() as interrupted:
+        try:
+            frames, failures = _compute(sweep, points, log, progress_path, started, interrupted)
+        except ChunkInterrupted:
+            name = interrupted["signal"] or "a signal"
+            log(f"chunk {index} interrupted by {name}: no chunk file written, it stays incomplete")
+            raise
+    if failures:
+        raise ChunkFailed(f"chunk {index}: {len(failures)} of {len(points)} points failed:\n" + "\n".join(failures))
+    table = pd.concat(frames, ignore_index=True)
+    table[PROVENANCE_COLUMN] = provenance
+    write_csv(table, out)
+    return table
+
+
+def _compute(sweep: Sweep, points, log, progress_path, started: float, interrupted: dict):
+    """Every point's rows, and the failed points' reasons; :class:`ChunkInterrupted` on a signal."""
+    frames, failures = [], []
     for done, point in enumerate(points, start=1):
+        if interrupted["signal"]:
+            raise ChunkInterrupted(interrupted["signal"])
         try:
             vehicle, spec = sweep.load(point)
             rows = evaluate_point(vehicle, spec, sweep.spec.outputs, sweep.spec.solver)
         except Exception as exc:  # every failure is reported with its point, then the chunk fails
+            if interrupted["signal"]:  # the interrupt, converted into an exception by a library
+                raise ChunkInterrupted(interrupted["signal"]) from None
             # One line: the point (its values), the sweep file, what failed and the likely cause.
             if isinstance(exc, ParameterErrors):  # a file changed since planning: bad input, not the solver
                 reason = "; ".join(exc.lines())  # each names the sweep file, the point and the parameter file
@@ -87,12 +141,7 @@ def run_chunk(
         rate = done / elapsed if elapsed > 0 else float("inf")
         log(f"  {done}/{len(points)} points, {rate:.3g} points/s, {(len(points) - done) / rate:.0f} s left")
         _write_progress(progress_path, done, len(points), started)
-    if failures:
-        raise ChunkFailed(f"chunk {index}: {len(failures)} of {len(points)} points failed:\n" + "\n".join(failures))
-    table = pd.concat(frames, ignore_index=True)
-    table[PROVENANCE_COLUMN] = provenance
-    write_csv(table, out)
-    return table
+    return frames, failures
 
 
 def _expected_ids(sweep: Sweep, index: int) -> list[int]:
