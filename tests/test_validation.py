@@ -262,3 +262,40 @@ def test_the_rig_solves_of_a_sweep_are_limited(tmp_path):
     (line,) = _problems(load_sweep, _sweep_with(tmp_path, many))
     expected = "120 points x 2 amplitudes x 1000 frequencies = 240000 rig solves exceed the limit of 200000"
     assert ": outputs.dynamic_stiffness: " in line and expected in line, line
+
+
+# ---- README states the limits the code applies -----------------------------------------------------
+
+
+def test_readme_states_every_range_and_limit():
+    from test_fuzz_inputs import EXAMPLES_PER_KIND, KINDS
+
+    from hydromount.analysis.compiled import MAX_STEPS_PER_PERIOD, MAX_STEPS_PER_SECOND
+    from hydromount.cli.common import MAX_FREQUENCIES, MAX_RECORD_SAMPLES
+    from hydromount.errors import MAX_REPORTED_ERRORS
+    from hydromount.sweeps.limits import MAX_POINTS, MAX_RIG_SOLVES, MAX_TRANSIENT_SAMPLES
+    from hydromount.sweeps.spec import MAX_OUTPUT_FREQUENCIES
+
+    readme = (REPO / "README.md").read_text()
+    section = readme[readme.index("### Limits") : readme.index("## The command")]
+    for kind, bounds in RANGES.items():
+        assert f"| {kind} " in section and f"| {bounds.text()} |" in section, kind
+    numbers = {
+        "input bytes": f"at most {MAX_INPUT_BYTES} bytes",
+        "values": f"at most {MAX_YAML_NODES} values",
+        "errors": f"the first {MAX_REPORTED_ERRORS} and then",
+        "points": f"{MAX_POINTS} points",
+        "rig solves": f"{MAX_RIG_SOLVES} rig solves",
+        "samples": f"{MAX_TRANSIENT_SAMPLES} transient samples",
+        "frequencies": f"{MAX_FREQUENCIES} frequencies",
+        "record": f"{MAX_RECORD_SAMPLES} samples",
+        "steps": f"{MAX_STEPS_PER_PERIOD} steps a period",
+        "vehicle steps": f"{MAX_STEPS_PER_SECOND} steps a simulated second",
+        "list": f"at most {MAX_OUTPUT_FREQUENCIES} of",
+        "fuzz": f"{EXAMPLES_PER_KIND * len(KINDS)} generated cases",
+    }
+    flat = " ".join(section.split())
+    for what, text in numbers.items():
+        assert " ".join(text.split()) in flat, what
+    # "the largest file of the paper is under 3 kB"
+    assert max(p.stat().st_size for p in [*PARAMS.glob("*.yaml"), *(REPO / "sweeps").glob("*.yaml")]) < 3000

@@ -61,7 +61,7 @@ RANGES: dict[str, Range] = {
     "turbulent_resistance": Range(0.0, 1e18, "Pa*s**2/m**6", "a turbulent passage loss, 0 to 1e18 Pa s^2/m^6"),
     "gauge_pressure": Range(-1e6, 1e7, "Pa", "gauge, -1 MPa to 10 MPa (100 bar)"),
     "absolute_pressure": Range(1.0, 1e7, "Pa", "absolute, 1 Pa to 10 MPa (100 bar)"),
-    "volume_or_zero": Range(0.0, 1e-2, "m**3", "0 to 10 litres of gas", zero_ok=True),
+    "volume_or_zero": Range(0.0, 1e-2, "m**3", "0 to 10 litres of gas"),
     "ratio_at_least_one": Range(1.0, 1e6, "", "a ratio of compliances, 1 to 1e6"),
     "scale": Range(1e-6, 1e6, "", "a scale factor, 1e-6 to 1e6"),
 }
