@@ -299,3 +299,14 @@ def test_readme_states_every_range_and_limit():
         assert " ".join(text.split()) in flat, what
     # "the largest file of the paper is under 3 kB"
     assert max(p.stat().st_size for p in [*PARAMS.glob("*.yaml"), *(REPO / "sweeps").glob("*.yaml")]) < 3000
+
+
+def test_a_stiffness_table_gets_the_same_file_checks(tmp_path):
+    table = tmp_path / "k.csv"
+    table.write_text("freq_hz,amplitude_pp_mm,re_N_per_m,im_N_per_m\n" + "1,2,3,4\n" * (MAX_INPUT_BYTES // 8 + 1))
+    mount = tmp_path / "table.yaml"
+    mount.write_text("type: dynamic_stiffness_table\nname: t\ntable: k.csv\namplitude_pp: 2 mm\n")
+    (line,) = _problems(load_mount, mount)
+    assert line.startswith(f"{table}: ") and f"limited to {MAX_INPUT_BYTES} bytes" in line, line
+    table.write_text("freq_hz,amplitude_pp_mm,re_N_per_m,im_N_per_m\n1,2,3,4\n2,2,3,4\n")
+    assert load_mount(mount).stiffness_table.freq_hz == (1.0, 2.0)

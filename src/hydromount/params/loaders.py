@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 import csv
 import difflib
+import io
 import math
 import typing
 from collections.abc import Mapping
@@ -26,7 +27,7 @@ from hydromount.params.specs import (
     StiffnessTableMountSpec,
     VehicleSpec,
 )
-from hydromount.yaml_files import read_yaml_mapping
+from hydromount.yaml_files import read_input_bytes, read_yaml_mapping
 
 # ---- error formatting -----------------------------------------------------------------------------
 
@@ -236,8 +237,13 @@ def read_stiffness_table(table_path: Path, amplitude_pp_m: float, referenced_fro
     mount file's ``table`` key."""
     if not table_path.is_file():
         raise ParameterErrors([ParameterError(referenced_from, "table", f"no such file: {table_path}")])
-    # utf-8-sig: spreadsheet programs write a byte-order mark before the header.
-    with table_path.open(newline="", encoding="utf-8-sig") as handle:
+    # The same file checks as a YAML file (a regular file, at most MAX_INPUT_BYTES); utf-8-sig:
+    # spreadsheet programs write a byte-order mark before the header.
+    try:
+        text = read_input_bytes(table_path).decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise ParameterErrors([ParameterError(table_path, "", "is not UTF-8 text")]) from None
+    with io.StringIO(text, newline="") as handle:
         reader = csv.DictReader(handle)
         missing = [c for c in STIFFNESS_TABLE_COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
