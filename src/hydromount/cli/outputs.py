@@ -23,12 +23,12 @@ def _option(dest: str) -> str:
     return "--" + dest.replace("_", "-")
 
 
-def _paths(value) -> list[str]:
+def option_paths(value) -> list[str]:
     """The strings in an option's value (a string, a list of them, or NAME=PATH pairs)."""
     if isinstance(value, str):
         return [value]
     if isinstance(value, (list, tuple)):
-        return [p for item in value for p in _paths(item)]
+        return [p for item in value for p in option_paths(item)]
     return []
 
 
@@ -63,7 +63,7 @@ def check_outputs(args) -> None:
     for dest, value in sorted(vars(args).items()):
         if dest not in dests or value is None:
             continue
-        for path in _paths(value):
+        for path in option_paths(value):
             problem = _writable_problem(path)
             if problem:
                 raise UsageError(f"{_option(dest)} {path!r}: {problem}")
@@ -76,7 +76,7 @@ def check_outputs(args) -> None:
     for dest, value in sorted(vars(args).items()):
         if dest in dests or dest in ("run", "command"):
             continue
-        for path in _paths(value):
+        for path in option_paths(value):
             if path and os.path.exists(path) and Path(path).resolve() in outputs:
                 resolved = Path(path).resolve()
                 raise UsageError(

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from hydromount.cli import modal, replication, rig, sweeps, vehicle
 from hydromount.cli.common import EXIT_BAD_INPUT
-from hydromount.cli.outputs import check_outputs
+from hydromount.cli.outputs import check_outputs, option_paths
 from hydromount.errors import ParameterErrors, UsageError
 from hydromount.failures import EXIT_NUMERICAL_FAILURE, describe_failure, show_traceback
 
@@ -112,12 +113,11 @@ def _run(args) -> int:
 def _inputs_of(args) -> str:
     """``hydromount <command>`` and the parameter files it read, for a failure's message."""
     command = " ".join(str(getattr(args, k)) for k in ("command", "sweep_command") if getattr(args, k, None))
+    # option_paths also yields the labels of LABEL=FILE options: only the files are named
     files = [
-        str(value)
+        path
         for key in ("sweep", "vehicle", "mount")
-        for value in (
-            [getattr(args, key, None)] if not isinstance(getattr(args, key, None), list) else getattr(args, key)
-        )
-        if value
+        for path in option_paths(getattr(args, key, None))
+        if os.path.isfile(path)
     ]
-    return f"hydromount {command}" + (f" ({', '.join(str(f) for f in files)})" if files else "")
+    return f"hydromount {command}" + (f" ({', '.join(files)})" if files else "")
