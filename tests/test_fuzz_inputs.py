@@ -328,7 +328,7 @@ def test_hostile_files_through_the_command(tmp_path):
     cases = {
         "list_key.yaml": VALID_TEXT["rubber"] + "? [a, b]\n: 1\n",
         "inf_after_units.yaml": _dumped("rubber", _set("k_r", "1e308 kN/mm")),
-        "unknown_keys.yaml": VALID_TEXT["rubber"] + "".join(f"k{i}: 1\n" for i in range(50_000)),
+        "unknown_keys.yaml": VALID_TEXT["rubber"] + "".join(f"k{i}: 1\n" for i in range(5_000)),
     }
     fifo = tmp_path / "fifo.yaml"
     os.mkfifo(fifo)

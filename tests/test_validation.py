@@ -181,7 +181,7 @@ def test_vehicle_masses_and_positions_have_ranges(tmp_path):
     path = tmp_path / "vehicle.yaml"
     path.write_text(yaml.safe_dump(data))
     lines = _problems(load_vehicle, path)
-    assert any(": masses.engine.mass: " in line and "1 g to 100 t" in line for line in lines), lines
+    assert any(": masses.engine.mass: " in line and "1 mg to 100 t" in line for line in lines), lines
     assert any(": masses.rear_body.position: " in line and "100 m" in line for line in lines), lines
 
 

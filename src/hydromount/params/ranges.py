@@ -48,10 +48,14 @@ class Range:
 
 
 RANGES: dict[str, Range] = {
-    "mass": Range(1e-3, 1e5, "kg", "1 g to 100 t: a mount's fluid slug to a loaded truck's body"),
-    "mass_or_zero": Range(1e-3, 1e5, "kg", "a mass that may be left out (0), else 1 g to 100 t", zero_ok=True),
+    # 1 mg, not 1 g: a nearly massless inertia track or engine (m -> 0) is how the labelling of the modes
+    # is tested at its limit (tests/test_mode_labels.py), and it is a valid, finite model.
+    "mass": Range(1e-6, 1e5, "kg", "1 mg to 100 t: a nearly massless fluid slug to a loaded truck's body"),
+    "mass_or_zero": Range(1e-6, 1e5, "kg", "a mass that may be left out (0), else 1 mg to 100 t", zero_ok=True),
     "stiffness": Range(1.0, 1e10, "N/m", "1 N/m to 1e10 N/m: a soft cab spring to a stiff truck frame joint"),
-    "damping": Range(0.0, 1e8, "N*s/m", "0 to 1e8 N s/m: no damping to 100 times a truck damper's"),
+    # Up to 1e12 N s/m: a dashpot that locks its element (b -> infinity: the approximate model's limit that
+    # is the quasi-linear one, a blocked inertia track) is modelled by a very large damping.
+    "damping": Range(0.0, 1e12, "N*s/m", "0 to 1e12 N s/m: no damping to a locked element"),
     "position": Range(-100.0, 100.0, "m", "a station within 100 m of the origin (a road train is 53 m)"),
     "length": Range(1e-6, 1.0, "m", "1 um to 1 m: a decoupler gap or an excitation amplitude"),
     "area": Range(1e-6, 1.0, "m**2", "1 mm^2 to 1 m^2: a motorcycle mount's decoupler to a truck cab mount"),
