@@ -20,13 +20,14 @@ from hydromount.studies.solvers import RIG_SOLVERS, WAVEFORM_SOLVERS
 
 def _rig_errors(run, mount_file: str):
     """Run a rig study; a model that does not settle or chatters is a clear error, not a traceback."""
+    from hydromount.analysis.compiled import StepLimitError
     from hydromount.analysis.hybrid import SwitchingError
     from hydromount.analysis.rig import NotPeriodicError
     from hydromount.analysis.shooting import OutOfGapError
 
     try:
         return run()
-    except (NotPeriodicError, SwitchingError, OutOfGapError) as exc:
+    except (NotPeriodicError, SwitchingError, OutOfGapError, StepLimitError) as exc:
         raise UsageError(f"{mount_file}: {exc}") from None
 
 
@@ -36,7 +37,7 @@ def cmd_stiffness(args) -> None:
     from hydromount.params import load_mount
     from hydromount.studies.responses import check_not_a_table, stiffness_table
 
-    freq_hz = frequencies(args)
+    freq_hz = frequencies(args, per_frequency=max(1, len(args.amplitude_pp_mm)))
     spec = load_mount(args.mount)
     check_not_a_table(spec, args.mount)
     finite_positive("--amplitude-pp-mm", *args.amplitude_pp_mm)

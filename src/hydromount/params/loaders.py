@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 import csv
 import difflib
+import io
 import math
 import typing
 from collections.abc import Mapping
@@ -13,7 +14,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, ValidationError
 
-from hydromount.errors import ParameterError, ParameterErrors
+from hydromount.errors import MAX_REPORTED_ERRORS, ParameterError, ParameterErrors
 from hydromount.params.specs import (
     GROUND,
     MOUNT_NODE_NAMES,
@@ -26,7 +27,7 @@ from hydromount.params.specs import (
     StiffnessTableMountSpec,
     VehicleSpec,
 )
-from hydromount.yaml_files import read_yaml_mapping
+from hydromount.yaml_files import read_input_bytes, read_yaml_mapping
 
 # ---- error formatting -----------------------------------------------------------------------------
 
@@ -72,11 +73,13 @@ def _validate(model: type[BaseModel], data: dict, path: Path, prefix: str = ""):
     try:
         return model.model_validate(data)
     except ValidationError as exc:
+        errors = exc.errors(include_url=False, include_input=False)
         problems = []
-        for error in exc.errors():
+        # Only the reported ones are described (the hint for an unknown key costs a fuzzy match).
+        for error in errors[:MAX_REPORTED_ERRORS]:
             key = ".".join(str(p) for p in (prefix, *error["loc"]) if p != "")
             problems.append(ParameterError(path, key, _describe(model, error)))
-        raise ParameterErrors(problems) from None
+        raise ParameterErrors(problems, omitted=len(errors) - len(problems)) from None
 
 
 # ---- loaders --------------------------------------------------------------------------------------
@@ -234,8 +237,13 @@ def read_stiffness_table(table_path: Path, amplitude_pp_m: float, referenced_fro
     mount file's ``table`` key."""
     if not table_path.is_file():
         raise ParameterErrors([ParameterError(referenced_from, "table", f"no such file: {table_path}")])
-    # utf-8-sig: spreadsheet programs write a byte-order mark before the header.
-    with table_path.open(newline="", encoding="utf-8-sig") as handle:
+    # The same file checks as a YAML file (a regular file, at most MAX_INPUT_BYTES); utf-8-sig:
+    # spreadsheet programs write a byte-order mark before the header.
+    try:
+        text = read_input_bytes(table_path).decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise ParameterErrors([ParameterError(table_path, "", "is not UTF-8 text")]) from None
+    with io.StringIO(text, newline="") as handle:
         reader = csv.DictReader(handle)
         missing = [c for c in STIFFNESS_TABLE_COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
