@@ -54,3 +54,143 @@ def test_tiny_engine_mass_never_names_a_wheel_mode_engine_bounce(tmp_path):
     assert table.loc["Front wheel hop", "dominant_dof"] == "front_wheel"
     if "Engine bounce" in table.index:
         assert table.loc["Engine bounce", "dominant_dof"] == "engine"
+
+
+# ---- joint names: through a crossing, on other layouts, with MAC tracking -----------------------
+
+PHYSICAL_RUBBER = {
+    "Vehicle bounce",
+    "Engine bounce",
+    "Rear wheel hop",
+    "Front wheel hop",
+    "Vehicle pitch",
+    "Body bending",
+}
+
+
+def _group_of_dof(network, dof):
+    node = network.nodes[network.dof_names.index(dof)]
+    return "engine unit" if node.role in ("engine", "mount_fluid") else ("body" if node.role == "body" else dof)
+
+
+def _name_group(network, name):
+    from hydromount.analysis.mode_labels import candidate_names
+
+    return {c.name: c.group for c in candidate_names(network)}[name]
+
+
+def _assert_consistent(network, table):
+    """Each physical name once, and its group holds the damped mode's dominant DOF."""
+    names = list(table["mode"])
+    assert len(set(names)) == len(names), names
+    for row in table.itertuples():
+        if row.mode.startswith("Mode "):
+            label = network.nodes[network.dof_names.index(row.dominant_dof)].label
+            assert row.mode == f"Mode {row.index} (dominant: {label})"
+        else:
+            assert _name_group(network, row.mode) == _group_of_dof(network, row.dominant_dof), row
+
+
+def _rubber_network(k_r_n_per_mm):
+    from hydromount.mounts import RubberMount
+    from hydromount.network import assemble
+    from hydromount.params import load_mount, load_vehicle
+
+    spec = load_mount(RUBBER_FILE)
+    return assemble(load_vehicle(VEHICLE_FILE), RubberMount(spec.model_copy(update={"k_r": k_r_n_per_mm * 1e3})))
+
+
+CROSSING_N_PER_MM = list(range(300, 455, 5))
+
+
+def test_names_hold_through_the_engine_rear_wheel_crossing():
+    """k_r 300-450 N/mm: engine bounce passes the rear wheel hop near 380 N/mm (mount D has 379)."""
+    from hydromount.studies.modal_tables import modal_table
+
+    below = above = 0
+    for k_r in CROSSING_N_PER_MM:
+        network = _rubber_network(k_r)
+        table = modal_table(network)
+        assert set(table["mode"]) == PHYSICAL_RUBBER, (k_r, list(table["mode"]))
+        _assert_consistent(network, table)
+        index = table.set_index("mode")["index"]
+        below += index["Engine bounce"] < index["Rear wheel hop"]
+        above += index["Engine bounce"] > index["Rear wheel hop"]
+    assert below > 0 and above > 0  # the sweep does cross
+
+
+def test_tracking_by_mac_follows_the_shapes_through_the_crossing():
+    from hydromount.analysis.mode_labels import track_mode_labels
+    from hydromount.studies.modal_tables import modal_table
+
+    networks = [_rubber_network(k_r) for k_r in CROSSING_N_PER_MM]
+    for network, labelled in zip(networks, track_mode_labels(networks), strict=True):
+        table = modal_table(network, labelled)
+        assert set(table["mode"]) == PHYSICAL_RUBBER
+        _assert_consistent(network, table)
+
+
+def test_modal_assurance_is_one_for_the_same_shape_and_zero_for_orthogonal_modes():
+    import numpy as np
+    import scipy.linalg
+
+    from hydromount.analysis.mode_labels import modal_assurance
+
+    network = _rubber_network(300)
+    _, shapes = scipy.linalg.eigh(network.stiffness_matrix, network.mass_matrix)
+    mac = modal_assurance(shapes, 2.5 * shapes, network.mass_matrix)
+    assert np.allclose(mac, np.eye(len(shapes)), atol=1e-12)
+
+
+@pytest.mark.parametrize("factor", [3.5, 4, 5, 6, 8])
+def test_a_stiff_mount_never_gives_a_second_pitch_or_a_wrong_name(factor):
+    from hydromount.studies.modal_tables import modal_table
+
+    network = _rubber_network(300 * factor)
+    table = modal_table(network)
+    assert not table["mode"].str.contains(r"\(2\)").any()
+    _assert_consistent(network, table)
+
+
+def _eight_mass_vehicle(tmp_path):
+    """The paper's vehicle with an engine subframe under the front body and a seat on the centre body."""
+    vehicle = yaml.safe_load(VEHICLE_FILE.read_text())
+    vehicle["masses"]["subframe"] = {"label": "Subframe", "role": "subframe", "mass": "40 kg", "position": "0.2 m"}
+    vehicle["masses"]["seat"] = {"label": "Seat + driver", "role": "seat", "mass": "80 kg", "position": "1.6 m"}
+    vehicle["connections"]["subframe_bushes"] = {
+        "symbol": "k27",
+        "between": ["front_body", "subframe"],
+        "stiffness": "3,000 N/mm",
+        "damping": "300 N-s/m",
+    }
+    vehicle["connections"]["seat_cushion"] = {
+        "symbol": "k48",
+        "between": ["center_body", "seat"],
+        "stiffness": "60 N/mm",
+        "damping": "500 N-s/m",
+    }
+    path = tmp_path / "vehicle_8.yaml"
+    path.write_text(yaml.safe_dump(vehicle))
+    return path
+
+
+@pytest.mark.parametrize(
+    ("mount_file", "engine_names"),
+    [
+        (RUBBER_FILE, {"Engine bounce"}),
+        (QUASI_LINEAR_FILE, {"Coupled mode I (in phase)", "Coupled mode II (out of phase)"}),
+    ],
+)
+def test_eight_mass_layout_names_the_seat_and_subframe_modes_from_their_labels(tmp_path, mount_file, engine_names):
+    from hydromount.model import load_network
+    from hydromount.studies.modal_tables import modal_table
+
+    network = load_network(_eight_mass_vehicle(tmp_path), mount_file)
+    table = modal_table(network)
+    expected = PHYSICAL_RUBBER - {"Engine bounce"} | engine_names | {"Seat + driver bounce", "Subframe bounce"}
+    assert set(table["mode"]) == expected
+    by_name = table.set_index("mode")
+    assert by_name.loc["Seat + driver bounce", "dominant_dof"] == "seat"
+    assert by_name.loc["Subframe bounce", "dominant_dof"] == "subframe"
+    if mount_file == RUBBER_FILE:  # the quasi-linear pitch is the documented exception (module docstring)
+        _assert_consistent(network, table)

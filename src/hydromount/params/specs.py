@@ -62,7 +62,9 @@ class MassSpec(_Frozen):
     """One lumped mass of the vehicle (Table 2), in SI."""
 
     label: str
-    role: Literal["engine", "body", "wheel"]
+    # engine, body and wheel are the paper's roles; a mass of another role (a seat, a subframe, a
+    # cab, a payload) names its own mode from its label ("<label> bounce"; mode_labels.py).
+    role: Literal["engine", "body", "wheel", "seat", "subframe", "cab", "payload", "other"]
     mass: Mass_kg
     # Longitudinal station of the mass [m]. The paper gives none; it is used only to draw the
     # half-vehicle, to order body masses front to rear and to tell front from rear wheel hop.

@@ -114,4 +114,3 @@ def mode_shape_figure(shapes: pd.DataFrame, elements: pd.DataFrame, modes: list[
     figure_legend(fig, handles)
     _title(fig, title)
     return fig
-

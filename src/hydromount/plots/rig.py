@@ -185,4 +185,3 @@ def waveform_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
     figure_legend(fig, handles, ncols=2)
     _title(fig, title)
     return fig
-

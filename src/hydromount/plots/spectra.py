@@ -160,7 +160,6 @@ def _spectra_axes(fig, axes, count: int, ylabel: str, plotted: list[np.ndarray],
     fig.supylabel(ylabel, fontsize=plt.rcParams["axes.labelsize"])  # one label: every panel has the same axis
 
 
-
 # Fig. 10's key: "—" quasi-linear, "- - -" non-linear fluid model with fixed decoupler.
 VEHICLE_MODEL_STYLES = {
     "quasi_linear": {"color": OKABE_ITO["black"], "ls": "-", "lw": 0.9, "label": "quasi-linear"},
