@@ -347,7 +347,7 @@ APPROXIMATE_FILE = REPO / "params" / "mount_D_approximate.yaml"
         (["--mount", str(APPROXIMATE_FILE), "--decoupler", "fixed"], "approximate model's decoupler is always free"),
         (["--mount", str(QUASI_LINEAR_FILE), "--no-vacuum-stage"], "need a fluid or approximate mount"),
         (["--mount", str(FLUID_FILE), "--duration-s", "1"], "at least 20 whole periods"),
-        (["--mount", str(FLUID_FILE), "--sample-rate-hz", "155"], "whole number of samples per period"),
+        (["--mount", str(FLUID_FILE), "--sample-rate-hz", "199.9999"], "no whole number of samples"),
         (["--mount", str(FLUID_FILE), "--force-dof", "gearbox"], "no DOF 'gearbox'"),
         (["--mount", str(FLUID_FILE), "--rtol", "-1"], "--rtol"),
         (["--mount", str(FLUID_FILE), "--window", "flat"], "--window"),

@@ -7,6 +7,7 @@ from hydromount.cli.common import (
     AppendOrDefault,
     csv_output,
     figure_output,
+    finite_positive,
     force_and_record,
     force_record_options,
     freq_options,
@@ -19,6 +20,7 @@ from hydromount.cli.common import (
     read_csv,
     save,
 )
+from hydromount.cli.rig import _rig_errors
 from hydromount.errors import UsageError
 
 FRF_COLUMNS = ("response", "excitation", "mount", "quantity", "freq_hz", "mag_db")
@@ -96,15 +98,53 @@ def cmd_modeshape_figure(args) -> None:
     save(fig, args.out)
 
 
+def _stand_ins(args, mounts: dict[str, str]) -> dict:
+    """The quasi-linear estimates that stand in for the fluid and approximate mounts of ``mounts``
+    at --linearise-at-pp-mm (each printed), checked: a non-linear mount without the option, or the
+    option without a non-linear mount, is a one-line error."""
+    from hydromount.mounts import mount_from_spec
+    from hydromount.mounts.rig_models import has_rig_model
+    from hydromount.params import load_mount
+
+    nonlinear = {label: load_mount(path) for label, path in mounts.items()}
+    nonlinear = {label: spec for label, spec in nonlinear.items() if has_rig_model(spec)}
+    amplitude = args.linearise_at_pp_mm
+    if amplitude is None:
+        for label, spec in nonlinear.items():
+            raise UsageError(
+                f"{mounts[label]}: type: {spec.type} is a non-linear mount; give --linearise-at-pp-mm X to use "
+                "its quasi-linear estimate at X mm p-p, or use 'vehicle'"
+            )
+        return {}
+    finite_positive("--linearise-at-pp-mm", amplitude)
+    if not nonlinear:
+        raise UsageError("--linearise-at-pp-mm: only for a fluid or approximate mount; none is given")
+    from hydromount.studies.quasi_linear_estimate import estimate_quasi_linear
+
+    stand_ins = {}
+    for label, spec in nonlinear.items():
+        estimate = _rig_errors(lambda spec=spec: estimate_quasi_linear(spec, amplitude * 1e-3), mounts[label])
+        print(
+            f"{label}: quasi-linear estimate of {mounts[label]}'s rig K* at {amplitude:g} mm p-p: {estimate.summary()}"
+        )
+        stand_ins[label] = mount_from_spec(estimate.spec)
+    return stand_ins
+
+
 def cmd_frf(args) -> None:
     from hydromount.io import write_csv
     from hydromount.studies.responses import check_models, frf_table
 
     freq_hz = frequencies(args)
     mounts = mount_files(args)
-    pairs = [tuple(p.split(":", 1)) if ":" in p else (p, p) for p in args.pair]
+    pairs = [_pair(p) for p in args.pair]
     check_models(args.vehicle, mounts, sorted({d for pair in pairs for d in pair}), freq_hz, "--pair")
-    write_csv(frf_table(args.vehicle, mounts, pairs, freq_hz, args.quantity), args.out)
+    stand_ins = _stand_ins(args, mounts)
+    write_csv(frf_table(args.vehicle, mounts, pairs, freq_hz, args.quantity, stand_ins), args.out)
+
+
+def _pair(text: str) -> tuple[str, str]:
+    return tuple(text.split(":", 1)) if ":" in text else (text, text)
 
 
 def cmd_spectra(args) -> None:
@@ -112,11 +152,13 @@ def cmd_spectra(args) -> None:
     from hydromount.studies.responses import check_models, displacement_spectra, lumped_network
 
     mounts = mount_files(args)
-    for mount in mounts.values():
-        lumped_network(args.vehicle, mount)
+    stand_ins = _stand_ins(args, mounts)
+    for label, mount in mounts.items():
+        if label not in stand_ins:
+            lumped_network(args.vehicle, mount)
     check_models(args.vehicle, mounts, [args.force_dof], what="--force-dof")
     force, settings = force_and_record(args)
-    write_csv(displacement_spectra(args.vehicle, mounts, force, settings), args.out)
+    write_csv(displacement_spectra(args.vehicle, mounts, force, settings, stand_ins), args.out)
 
 
 def cmd_plot_frf(args) -> None:
@@ -155,6 +197,16 @@ def _mount_list(p) -> None:
         metavar="LABEL=FILE",
         help="a mount file (rubber, quasi_linear or dynamic_stiffness_table) and the label it gets "
         "in the output; repeat to compare mounts",
+    )
+
+
+def _linearise_option(p) -> None:
+    p.add_argument(
+        "--linearise-at-pp-mm",
+        type=float,
+        metavar="X",
+        help="a fluid or approximate mount is replaced by the quasi-linear mount fitted to its rig K* "
+        "(1-50 Hz) at X mm peak-to-peak, whose parameters are printed",
     )
 
 
@@ -236,6 +288,7 @@ def add_frf(sub) -> None:
         "freq_hz,re,im,mag_db (dB re 1 SI unit: m/N, (m/s)/N or (m/s^2)/N).",
     )
     _mount_list(p)
+    _linearise_option(p)
     p.add_argument(
         "--pair",
         action=AppendOrDefault,
@@ -263,6 +316,7 @@ def add_spectra(sub) -> None:
         "record. Tidy CSV: mount,dof,freq_hz,amplitude_m,mag_db (dB re 1 mm).",
     )
     _mount_list(p)
+    _linearise_option(p)
     force_record_options(p)
     csv_output(p)
     p.set_defaults(run=cmd_spectra)

@@ -52,6 +52,16 @@ def lumped_network(vehicle_file: Path | str, mount_file: Path | str):
     return network
 
 
+def _network(vehicle_file, mount_file, stand_in=None):
+    """The model with the mount of ``mount_file``, or with the mount sub-system ``stand_in`` in its place."""
+    if stand_in is None:
+        return load_network(vehicle_file, mount_file)
+    from hydromount.network import assemble
+    from hydromount.params import load_vehicle
+
+    return assemble(load_vehicle(vehicle_file), stand_in)
+
+
 def check_models(vehicle_file, mount_files: dict, dofs: list[str], freq_hz=None, what: str = "dofs") -> None:
     """Every DOF of ``dofs`` exists in the model with each mount (else a :class:`UsageError` naming
     ``what`` asked for them), and every dynamic-stiffness table covers the frequencies ``freq_hz``
@@ -78,11 +88,14 @@ def frf_table(
     pairs: list[tuple[str, str]],
     freq_hz: np.ndarray,
     quantity: str = "accelerance",
+    stand_ins: dict | None = None,
 ) -> pd.DataFrame:
-    """Tidy FRFs: response, excitation, mount, quantity, freq_hz, re, im, mag_db (dB re 1 SI unit)."""
+    """Tidy FRFs: response, excitation, mount, quantity, freq_hz, re, im, mag_db (dB re 1 SI unit).
+    ``stand_ins`` maps a label to a mount sub-system used in place of its file (a non-linear mount's
+    quasi-linear estimate, :mod:`hydromount.studies.quasi_linear_estimate`)."""
     frames = []
     for label, mount_file in mount_files.items():
-        network = load_network(vehicle_file, mount_file)
+        network = _network(vehicle_file, mount_file, (stand_ins or {}).get(label))
         for response, excitation in pairs:
             values = frf(network, freq_hz, response, excitation, quantity)
             frames.append(
@@ -131,12 +144,17 @@ class SpectrumSettings:
 
 
 def displacement_spectra(
-    vehicle_file: Path | str, mount_files: dict[str, Path | str], force: HarmonicForce, settings: SpectrumSettings
+    vehicle_file: Path | str,
+    mount_files: dict[str, Path | str],
+    force: HarmonicForce,
+    settings: SpectrumSettings,
+    stand_ins: dict | None = None,
 ) -> pd.DataFrame:
-    """Tidy displacement spectra of every DOF: mount, dof, freq_hz, amplitude_m, mag_db (re 1 mm)."""
+    """Tidy displacement spectra of every DOF: mount, dof, freq_hz, amplitude_m, mag_db (re 1 mm);
+    ``stand_ins`` as for :func:`frf_table`."""
     frames = []
     for label, mount_file in mount_files.items():
-        network = load_network(vehicle_file, mount_file)
+        network = _network(vehicle_file, mount_file, (stand_ins or {}).get(label))
         response = exact_response(network, force, settings.times_s())
         freq_hz, amplitude = amplitude_spectrum(response.displacement_m, settings.sample_rate_hz, settings.window)
         for k, dof in enumerate(network.dof_names):

@@ -76,24 +76,82 @@ def check_vehicle_mount(spec, mount_file: Path | str) -> None:
         raise ParameterErrors([ParameterError(mount_file, "type", "a dynamic-stiffness table has no time response")])
 
 
-def check_harmonic_record(settings: SpectrumSettings, force: HarmonicForce, periods: int) -> None:
-    """The record holds the ``periods`` whole forcing periods :func:`steady_harmonics` reads, each a
-    whole number of samples (else a ValueError), checked before the run."""
-    count = int(round(settings.duration_s * force.freq_hz))
-    per_period = settings.sample_rate_hz / force.freq_hz
-    if count < periods or abs(per_period - round(per_period)) > 1e-9:
+# The harmonics' window may span at most this many periods more than asked for, to end on a whole
+# number of samples (30 Hz at 1000 Hz: 3 periods are 100 samples, so 20 periods become 21).
+_MAX_PERIODS_PER_WHOLE_WINDOW = 1000
+
+
+def harmonic_window(sample_rate_hz: float, freq_hz: float, periods: int) -> tuple[int, int]:
+    """The window :func:`steady_harmonics` reads: the fewest whole forcing periods, at least
+    ``periods``, that also hold a whole number of samples, as (periods, samples).
+
+    With f_s / f = p / q in lowest terms (q <= 1000), q periods are p samples, so the window is the
+    smallest multiple of q periods not below ``periods``. A ValueError if no q up to 1000 fits."""
+    from fractions import Fraction
+
+    per_period = sample_rate_hz / freq_hz
+    ratio = Fraction(per_period).limit_denominator(_MAX_PERIODS_PER_WHOLE_WINDOW)
+    if abs(float(ratio) - per_period) > 1e-9 * per_period:
         raise ValueError(
-            f"the steady-state harmonics need at least {periods} whole periods in the record and a whole number "
-            f"of samples per period; got {count} periods of {per_period:g} samples"
+            f"no whole number of samples in up to {_MAX_PERIODS_PER_WHOLE_WINDOW} periods of {freq_hz:g} Hz at "
+            f"{sample_rate_hz:g} Hz ({per_period:.9g} samples per period)"
+        )
+    group = ratio.denominator
+    used = -(-periods // group) * group
+    return used, int(round(used * per_period))
+
+
+def check_harmonic_record(settings: SpectrumSettings, force: HarmonicForce, periods: int) -> None:
+    """The record holds the window of :func:`harmonic_window` that :func:`steady_harmonics` reads
+    (else a ValueError), checked before the run."""
+    used, samples = harmonic_window(settings.sample_rate_hz, force.freq_hz, periods)
+    count = int(round(settings.duration_s * settings.sample_rate_hz))
+    if samples > count:
+        raise ValueError(
+            f"the steady-state harmonics need at least {used} whole periods in the record "
+            f"({samples} samples); it has {count} samples"
         )
 
 
+class NominalAmplitudeError(RuntimeError):
+    """The approximate mount's nominal amplitude X = G(X) has no solution in the searched range."""
+
+
+# The bracket for X = G(X) grows by doubling up to this deflection [m, p-p]: far beyond any mount's
+# travel (the decoupler gap is 0.5 mm, the rubber's travel a few cm).
+_NOMINAL_SEARCH_LIMIT_M = 1.0
+
+
 def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce) -> float:
-    """The mount's steady deflection [m, p-p] at the forcing frequency, for an approximate model whose
-    describing-function b_ie depends on it (paper_notes.md, A18): the fixed point X = G(X), G(X) the
-    deflection of the vehicle with the approximate mount's coupled linear network (plate at a stop,
-    b_ie at X). G falls as X grows (more b_ie, less deflection), so X - G(X) has one root in
-    [0, G(0)], found by bracketing; 0 for a mount whose b_ie does not depend on a nominal amplitude."""
+    """The mount's steady deflection at the forcing frequency, for an approximate model whose
+    describing-function b_ie depends on it (paper_notes.md, A18).
+
+    The fixed point X = G(X), G(X) the peak-to-peak deflection of the vehicle with the approximate
+    mount's coupled linear network (plate at a stop, b_ie evaluated at X). Whichever way G moves
+    with X -- on the paper's vehicle more b_ie means less deflection, on a car whose powertrain is
+    heavy for its mount (params/suv_half.yaml) more -- X - G(X) is negative at X = 0, so the bracket
+    [0, b] is grown by doubling b from G(0) until X - G(X) changes sign, and the root in it is found
+    by Brent's method.
+
+    Parameters
+    ----------
+    vehicle : VehicleSpec
+        The vehicle (Table 2 layout).
+    spec : mount spec
+        The mount; anything but an approximate model with a describing-function b_ie gives 0.
+    force : HarmonicForce
+        The engine force (amplitude [N], frequency [Hz], DOF).
+
+    Returns
+    -------
+    float
+        The nominal amplitude [m, peak-to-peak]; 0 for a mount that does not use one.
+
+    Raises
+    ------
+    NominalAmplitudeError
+        If X - G(X) keeps its sign up to 1 m of deflection.
+    """
     from scipy.optimize import brentq
 
     if not uses_nominal_amplitude(spec):
@@ -106,9 +164,16 @@ def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce) -> float:
         h = receptance(network, [force.freq_hz], excitation=force.dof)[0, :, 0]
         return 2 * force.amplitude_N * abs(h[network.index(slot.body)] - h[network.index(slot.engine)])
 
-    upper = deflection(0.0)  # the laminar b_ie gives the largest deflection
+    upper = deflection(0.0)
     if upper == 0.0:
         return 0.0
+    while upper - deflection(upper) <= 0.0:
+        upper *= 2.0
+        if upper > _NOMINAL_SEARCH_LIMIT_M:
+            raise NominalAmplitudeError(
+                f"no nominal amplitude: the mount's deflection G(X) stays above X up to "
+                f"{_NOMINAL_SEARCH_LIMIT_M:g} m p-p at {force.freq_hz:g} Hz; give --nominal-amplitude-pp-mm"
+            )
     return float(brentq(lambda x: x - deflection(x), 0.0, upper, xtol=1e-15, rtol=1e-12))
 
 
@@ -210,15 +275,13 @@ def steady_harmonics(
     response: VehicleTimeResponse, network: Network, force: HarmonicForce, periods: int = 20, orders: int = 5
 ) -> pd.DataFrame:
     """Amplitudes of the forcing frequency's harmonics n f_e (n = 1..orders) in the last ``periods``
-    whole periods of the record (rectangular window, so a periodic steady state reads exactly):
+    whole periods of the record, or the few more :func:`harmonic_window` needs to end on a sample
+    (rectangular window, so a periodic steady state reads exactly):
     dof, quantity, order, freq_hz, amplitude, relative_to_fundamental. The start-up transient has
     decayed there to a few per cent at most (the slowest mode, 1.1 Hz at 2.6 %), and it is not
     periodic in the window, so what remains of it spreads thinly instead of landing on n f_e."""
     dt = response.t_s[1] - response.t_s[0]
-    per_period = 1.0 / (force.freq_hz * dt)
-    if abs(per_period - round(per_period)) > 1e-9:
-        raise ValueError(f"the sample rate must hold a whole number of samples per period, got {per_period:g}")
-    count = int(round(per_period)) * periods
+    periods, count = harmonic_window(1.0 / dt, force.freq_hz, periods)
     if count > len(response.t_s):
         raise ValueError(f"the record holds fewer than {periods} periods")
     rows = []
