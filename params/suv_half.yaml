@@ -2,9 +2,13 @@
 # Fig. 1(a) (engine on the front body, a three-mass flexible body, two axles), for trying every
 # command on a vehicle that is not the paper's (issue 16; paper_notes.md, A25). Its numbers are
 # round engineering values, not measurements of a real car; each is justified against Table 2:
-# * masses about 1.5 x the paper's (a 2.2 t SUV against a 1.5 t sedan, split per half-vehicle):
-#   a heavier powertrain (180 kg: a 3 l engine with its gearbox, half-car share), a longer body
-#   (330 + 420 + 360 kg), a heavier front wheel + axle (60 kg) and a rigid rear axle (95 kg);
+# * body and wheel masses about 1.5 x the paper's (a 2.2 t SUV against a 1.5 t sedan, split per
+#   half-vehicle): a longer body (330 + 420 + 360 kg), a heavier front wheel + axle (60 kg) and a
+#   rigid rear axle (95 kg); the powertrain twice the paper's (250 kg: a 3 l diesel with its gearbox
+#   and transfer case, about 500 kg, half on this half-vehicle), on mounts scaled only by 1.5, so it
+#   sits softer than the paper's (k_r / m 1.8 against 2.4 N/mm per kg) and its engine bounce is
+#   near 7 Hz, below the 10 Hz force: there the mount deflection grows with the mount's damping,
+#   the case the nominal amplitude's search must handle (tests/test_own_vehicle.py);
 # * suspensions stiffer in proportion, so that the body bounce stays near 1.1-1.2 Hz as in most
 #   cars (k23 = 35 N/mm, k56 = 45 N/mm, the rear stiffer for the payload), with dampers of
 #   300 / 350 N-s/m;

@@ -142,3 +142,138 @@ def test_frf_of_the_fluid_mount_at_2_mm_is_close_to_mount_d(tmp_path, capsys):
     table = pd.read_csv(out).pivot_table(index="freq_hz", columns="mount", values="mag_db")
     assert (table["fluid"] - table["d"]).abs().max() < 3.0
     assert (table["fluid"] - table["d"]).abs().max() > 0.0
+
+
+# ---- the example SUV through every command ----------------------------------------------------
+
+
+def _suv_commands(out):
+    """Every command a user with their own car runs, in an order where each reads what it needs."""
+    v = ["--vehicle", str(SUV)]
+    m = {kind: str(path) for kind, path in SUV_MOUNTS.items()}
+    short = ["--duration-s", "4", "--quiet"]
+    commands = [["check", *v, "--mount", m[kind]] for kind in m]
+    commands += [
+        ["modal", *v, "--mount", m["rubber"], "--out", f"{out}/m_r.csv", "--shapes", f"{out}/s_r.csv"],
+        ["modal", *v, "--mount", m["quasilinear"], "--out", f"{out}/m_q.csv"],
+        [
+            "table1",
+            *v,
+            *[f"--mount={k}={m[f]}" for k, f in (("rubber", "rubber"), ("quasi_linear", "quasilinear"))],
+            f"--mount=fluid={m['fluid']}",
+            f"--mount=approximate={m['approximate']}",
+            "--out",
+            f"{out}/t1.csv",
+        ],
+        ["rubber-damping", *v, "--mount", m["rubber"], "--out", f"{out}/rd.csv"],
+        [
+            "modeshape-figure",
+            *v,
+            "--mount",
+            m["rubber"],
+            "--shapes",
+            f"{out}/s_r.csv",
+            "--mode",
+            "Engine bounce",
+            "--out",
+            f"{out}/ms.png",
+        ],
+        [
+            "stiffness",
+            "--mount",
+            m["approximate"],
+            "--amplitude-pp-mm",
+            "2",
+            "--freq-step-hz",
+            "7",
+            "--out",
+            f"{out}/k_a.csv",
+        ],
+        ["stiffness", "--mount", m["quasilinear"], "--amplitude-pp-mm", "2", "--out", f"{out}/k_q.csv"],
+        ["waveform", "--mount", m["fluid"], "--freq-hz", "10", "--amplitude-pp-mm", "2", "--out", f"{out}/w.csv"],
+        ["estimate", "--stiffness", f"{out}/k_q.csv", "--out", f"{out}/e.csv"],
+        ["plot-stiffness", "--stiffness", f"{out}/k_a.csv", "--out", f"{out}/k.png"],
+        ["plot-waveforms", "--waveforms", f"{out}/w.csv", "--out", f"{out}/w.png"],
+        [
+            "frf",
+            *v,
+            "--mount",
+            f"r={m['rubber']}",
+            "--mount",
+            f"q={m['quasilinear']}",
+            "--mount",
+            f"a={m['approximate']}",
+            "--linearise-at-pp-mm",
+            "2",
+            "--freq-step-hz",
+            "0.5",
+            "--out",
+            f"{out}/frf.csv",
+        ],
+        [
+            "spectra",
+            *v,
+            "--mount",
+            f"r={m['rubber']}",
+            "--mount",
+            f"q={m['quasilinear']}",
+            "--duration-s",
+            "4",
+            "--out",
+            f"{out}/sp.csv",
+        ],
+        ["plot-frf", "--frf", f"{out}/frf.csv", "--out", f"{out}/frf.png"],
+        ["plot-spectra", "--spectra", f"{out}/sp.csv", "--out", f"{out}/sp.png"],
+    ]
+    for kind in m:
+        commands.append(
+            [
+                "vehicle",
+                *v,
+                "--mount",
+                m[kind],
+                "--label",
+                kind,
+                *short,
+                "--spectra-out",
+                f"{out}/v_{kind}.csv",
+                "--time-out",
+                f"{out}/t_{kind}.csv",
+            ]
+        )
+    commands += [
+        ["concat", "--out", f"{out}/v.csv", *[f"{out}/v_{kind}.csv" for kind in m]],
+        ["concat", "--out", f"{out}/t.csv", f"{out}/t_rubber.csv", f"{out}/t_approximate.csv"],
+        ["plot-vehicle", "--spectra", f"{out}/v.csv", "--models", ",".join(m), "--out", f"{out}/v.png"],
+        [
+            "plot-transmitted-force",
+            "--time",
+            f"{out}/t.csv",
+            "--spectra",
+            f"{out}/v.csv",
+            "--models",
+            "rubber,approximate",
+            "--out",
+            f"{out}/tf.png",
+        ],
+    ]
+    return commands
+
+
+@pytest.mark.slow
+def test_the_example_suv_runs_through_every_command(tmp_path, capsys):
+    """No Traceback (main() would raise) and exit 0 for every command; the SUV's own modes are named."""
+    for command in _suv_commands(tmp_path):
+        assert main(command) == 0, (command, capsys.readouterr().err)
+    modes = pd.read_csv(tmp_path / "m_q.csv")
+    assert {"Coupled mode I (in phase)", "Coupled mode II (out of phase)", "Vehicle pitch"} <= set(modes["mode"])
+    assert not modes["mode"].str.startswith("Mode ").any()
+    # The design of params/suv_half.yaml: a powertrain soft on its mounts, bouncing near 7 Hz.
+    rubber = pd.read_csv(tmp_path / "m_r.csv").set_index("mode")
+    assert 6.5 < rubber.loc["Engine bounce", "fn_hz"] < 7.5
+
+
+def test_the_suv_with_a_non_linear_mount_in_a_linear_command_is_a_one_line_error(tmp_path, capsys):
+    out = tmp_path / "m.csv"
+    assert main(["modal", "--vehicle", str(SUV), "--mount", str(SUV_MOUNTS["fluid"]), "--out", str(out)]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1 and not out.exists()
