@@ -1,4 +1,63 @@
 """hydromount: He & Singh (2007) half-vehicle with rubber, quasi-linear and non-linear hydraulic
-engine mounts. See README.md for the library and the ``hydromount`` command."""
+engine mounts. See README.md for the library and the ``hydromount`` command.
+
+The functions a user calls are exported here (imported on first use, so that ``import hydromount``
+and the command stay light):
+
+- parameters: :func:`load_vehicle`, :func:`load_mount`, :func:`mount_from_spec`;
+- the model: :func:`assemble`, :func:`load_network`, :class:`Network`;
+- modes (Tables 3, 4): :func:`complex_modes`, :func:`label_modes`, :func:`track_mode_labels`,
+  :func:`modal_table`;
+- FRFs (Fig. 4): :func:`frf`, :func:`receptance`;
+- rig stiffness (Figs. 7, 8): :func:`blocked_dynamic_stiffness` (linear mounts), :func:`rig_model`,
+  :class:`RigDrive`, :func:`steady_state` (non-linear mounts), :func:`estimate_quasi_linear`,
+  :func:`write_mount_file`;
+- vehicle responses (Figs. 9, 10): :class:`HarmonicForce`, :func:`exact_response`,
+  :func:`build_vehicle`, :func:`nominal_mount_amplitude_pp_m`, :func:`time_response`.
+"""
+
+from __future__ import annotations
+
+import importlib
 
 __version__ = "0.1.0"
+
+_EXPORTS = {
+    "load_vehicle": "hydromount.params",
+    "load_mount": "hydromount.params",
+    "mount_from_spec": "hydromount.mounts",
+    "assemble": "hydromount.network",
+    "Network": "hydromount.network",
+    "load_network": "hydromount.model",
+    "complex_modes": "hydromount.analysis.modal",
+    "label_modes": "hydromount.analysis.mode_labels",
+    "track_mode_labels": "hydromount.analysis.mode_labels",
+    "modal_table": "hydromount.studies.modal_tables",
+    "frf": "hydromount.analysis.frf",
+    "receptance": "hydromount.analysis.frf",
+    "blocked_dynamic_stiffness": "hydromount.analysis.stiffness",
+    "rig_model": "hydromount.mounts.rig_models",
+    "RigDrive": "hydromount.analysis.steady_state",
+    "steady_state": "hydromount.analysis.steady_state",
+    "estimate_quasi_linear": "hydromount.studies.quasi_linear_estimate",
+    "write_mount_file": "hydromount.studies.quasi_linear_estimate",
+    "HarmonicForce": "hydromount.analysis.transient",
+    "exact_response": "hydromount.analysis.transient",
+    "build_vehicle": "hydromount.studies.vehicle_spectra",
+    "nominal_mount_amplitude_pp_m": "hydromount.studies.vehicle_spectra",
+    "time_response": "hydromount.analysis.vehicle_time",
+}
+
+__all__ = ["__version__", *_EXPORTS]
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'hydromount' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_EXPORTS[name]), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_EXPORTS))

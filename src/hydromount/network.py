@@ -207,7 +207,22 @@ def vehicle_elements(vehicle: VehicleSpec) -> tuple[VoigtElement, ...]:
 
 
 def assemble(vehicle: VehicleSpec, mount) -> Network:
-    """Plug ``mount`` (a :class:`hydromount.mounts.MountSubsystem`) into the vehicle's mount slot."""
+    """Plug a mount sub-system into the vehicle's mount slot: the network of Fig. 1(a).
+
+    Parameters
+    ----------
+    vehicle : VehicleSpec
+        From :func:`hydromount.load_vehicle`.
+    mount : MountSubsystem
+        From :func:`hydromount.mount_from_spec` (rubber: Fig. 1(b), quasi-linear: Fig. 1(c), or a
+        non-linear mount whose Eqs. (13)-(16) the time integrators solve).
+
+    Returns
+    -------
+    Network
+        Nodes and elements with M, C, K in SI (``mass_matrix``, ``damping_matrix``,
+        ``stiffness_matrix``) ordered by ``dof_names``.
+    """
     nodes = vehicle_nodes(vehicle)
     by_name = {node.name: node for node in nodes}
     contribution = mount.contribution(by_name[vehicle.mount_slot.engine], by_name[vehicle.mount_slot.body])

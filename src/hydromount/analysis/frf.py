@@ -51,10 +51,23 @@ def _indices(network: Network, names: Sequence[str] | str | None) -> list[int]:
 
 
 def receptance(network: Network, freq_hz, response=None, excitation=None) -> np.ndarray:
-    """H[f, r, e] = X_r / F_e [m/N] by a direct solve of Z(omega) X = F at each frequency.
+    """Receptance matrix H[f, r, e] = X_r / F_e [m/N] by a direct solve of
+    (K + i omega C - omega^2 M) X = F at each frequency (the FRFs of Fig. 4).
 
-    ``response`` and ``excitation`` are DOF names (one or several; ``None`` = all). Returns shape
-    (n_freq, n_response, n_excitation)."""
+    Parameters
+    ----------
+    network : Network
+        A linear model, or one with a dynamic-stiffness table (direct inversion).
+    freq_hz : array_like
+        Frequencies [Hz].
+    response, excitation : str or list of str, optional
+        DOF names (``None``: all DOFs).
+
+    Returns
+    -------
+    ndarray of complex, shape (n_freq, n_response, n_excitation)
+        Receptances [m/N].
+    """
     freq_hz = np.atleast_1d(np.asarray(freq_hz, dtype=float))
     z = dynamic_stiffness_matrix(network, freq_hz)
     rows, cols = _indices(network, response), _indices(network, excitation)
@@ -65,9 +78,33 @@ def receptance(network: Network, freq_hz, response=None, excitation=None) -> np.
 
 
 def frf(network: Network, freq_hz, response: str, excitation: str, quantity: str = "accelerance") -> np.ndarray:
-    """One FRF, response DOF over force DOF, as a complex array over ``freq_hz``.
+    """One FRF, response DOF over force DOF (Fig. 4).
 
-    ``quantity``: receptance [m/N], mobility [(m/s)/N] or accelerance [(m/s^2)/N]."""
+    Parameters
+    ----------
+    network : Network
+        A linear model.
+    freq_hz : array_like
+        Frequencies [Hz].
+    response, excitation : str
+        DOF names.
+    quantity : {"receptance", "mobility", "accelerance"}
+        [m/N], [(m/s)/N] or [(m/s^2)/N].
+
+    Returns
+    -------
+    ndarray of complex
+        The FRF at each frequency.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from hydromount import frf, load_network
+    >>> network = load_network("params/vehicle_half.yaml", "params/mount_rubber.yaml")
+    >>> a11 = frf(network, [8.0], "engine", "engine", "accelerance")
+    >>> bool(20 * np.log10(abs(a11[0])) > -40)
+    True
+    """
     if quantity not in QUANTITIES:
         raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
     freq_hz = np.atleast_1d(np.asarray(freq_hz, dtype=float))

@@ -81,7 +81,27 @@ def _normalise(shape: np.ndarray) -> np.ndarray:
 
 
 def complex_modes(network: Network) -> ModalResult:
-    """Damped modes of ``network`` from the eigenproblem of :func:`state_matrix`."""
+    """Damped modes of a linear network from the state-space eigenproblem (Tables 3 and 4).
+
+    Parameters
+    ----------
+    network : Network
+        A linear model (no non-linear mount, no stiffness table).
+
+    Returns
+    -------
+    ModalResult
+        ``modes``: one :class:`Mode` per complex-conjugate pair, ascending in f_n, each with
+        ``freq_hz`` (|lambda| / 2 pi [Hz]), ``zeta_pct`` [%] and a complex ``shape``;
+        ``real_poles``: overdamped motions [1/s].
+
+    Examples
+    --------
+    >>> from hydromount import complex_modes, load_network
+    >>> modal = complex_modes(load_network("params/vehicle_half.yaml", "params/mount_rubber.yaml"))
+    >>> [round(mode.freq_hz, 2) for mode in modal.modes]
+    [1.12, 7.96, 8.75, 11.18, 15.26, 24.07]
+    """
     n = network.n_dof
     eigenvalues, vectors = scipy.linalg.eig(state_matrix(network))
     modes = []

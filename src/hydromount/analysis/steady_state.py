@@ -221,6 +221,25 @@ def _with_waveform(solution: PeriodicSolution, rig, model) -> PeriodicSolution:
 
 def steady_state(model, drive: RigDrive, method: str = "shooting", initial: PeriodicSolution | None = None,
                  waveform: bool = False) -> PeriodicSolution:  # fmt: skip
-    """The periodic steady state of ``model`` under ``drive`` by ``method`` (module docstring);
-    ``initial``: a neighbour's solution to start from; ``waveform``: also sample one repetition."""
+    """The periodic steady state of a non-linear mount on the rig (Figs. 7, 8; Eqs. 1-6 or 7-12).
+
+    Parameters
+    ----------
+    model : ClearanceModel
+        From :func:`hydromount.rig_model`.
+    drive : RigDrive
+        Piston motion: frequency [Hz] and amplitude [m, peak-to-peak].
+    method : {"shooting", "harmonic_balance", "reference"}
+        Solver (module docstring).
+    initial : PeriodicSolution, optional
+        A neighbour's solution to start from.
+    waveform : bool
+        Also sample one repetition of the orbit.
+
+    Returns
+    -------
+    PeriodicSolution
+        ``dynamic_stiffness`` K* = F_T1 / X1 [N/m, complex, Eq. 6's F_T], ``stable``,
+        ``floquet_multipliers``, ``method``, ...
+    """
     return SteadyStateSolver(model, method).solve(drive, initial, waveform)

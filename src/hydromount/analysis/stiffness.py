@@ -41,7 +41,21 @@ class BlockedStiffness:
 
 
 def blocked_dynamic_stiffness(mount: MountSubsystem, freq_hz) -> BlockedStiffness:
-    """K*_T and K*_dp of a linear mount (see the module docstring) at ``freq_hz`` [Hz]."""
+    """The dynamic stiffness of a linear mount on the rig, base blocked (the direct-inversion input).
+
+    Parameters
+    ----------
+    mount : MountSubsystem
+        A linear mount (rubber or quasi-linear).
+    freq_hz : array_like
+        Frequencies [Hz].
+
+    Returns
+    -------
+    BlockedStiffness
+        ``transmitted`` K*_T = F_T / X and ``driving_point`` K*_dp = F / X [N/m, complex] (module
+        docstring); a non-linear mount's K* comes from :func:`hydromount.steady_state` instead.
+    """
     freq_hz = np.atleast_1d(np.asarray(freq_hz, dtype=float))
     contribution = mount.contribution(_PISTON, _BASE)
     if contribution.complex_elements:

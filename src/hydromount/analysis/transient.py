@@ -66,7 +66,24 @@ def steady_state_response(network: Network, force: HarmonicForce, t_s) -> TimeRe
 
 
 def exact_response(network: Network, force: HarmonicForce, t_s, initial_state=None) -> TimeResponse:
-    """Exact response to ``force`` from ``initial_state`` = [x0, v0] (default: at rest)."""
+    """Exact time response of a linear network to a harmonic force switched on at t = 0 (Fig. 9).
+
+    Parameters
+    ----------
+    network : Network
+        A linear model.
+    force : HarmonicForce
+        F(t) = F0 sin(2 pi f t + phase) [N] on one DOF.
+    t_s : array_like
+        Times [s].
+    initial_state : array_like, optional
+        [x0, v0] in SI (default: at rest).
+
+    Returns
+    -------
+    TimeResponse
+        ``displacement_m`` and ``velocity_m_per_s``, arrays (n_time, n_dof).
+    """
     if network.complex_elements:
         raise ValueError("a network with a frequency-dependent stiffness table has no time response")
     t_s = np.asarray(t_s, dtype=float)

@@ -359,8 +359,27 @@ scipy Radau reference."""
 
 
 def time_response(network: Network, force: HarmonicForce, t_s, solver: str = "compiled", **integration):
-    """The vehicle's response to ``force`` from rest: exact for a linear network; for a non-linear
-    mount event-driven integration (``integration``: rtol, chunk_s, progress) by ``solver``."""
+    """The vehicle's response to a harmonic engine force from rest, any mount (Figs. 9, 10).
+
+    Parameters
+    ----------
+    network : Network
+        From :func:`hydromount.build_vehicle` or :func:`hydromount.assemble`.
+    force : HarmonicForce
+        The engine force [N].
+    t_s : array_like
+        Sample times [s], from 0.
+    solver : {"compiled", "reference"}
+        For a non-linear mount (Eqs. 13-16): the compiled event-driven integrator or scipy's Radau.
+    **integration
+        rtol, chunk_s, progress.
+
+    Returns
+    -------
+    VehicleTimeResponse
+        ``displacement_m``, ``velocity_m_per_s``, ``acceleration_m_per_s2`` (n_time, n_dof),
+        ``transmitted_force_N`` (Eq. 15), ``energy_balance_error``; exact for a linear network.
+    """
     if not network.clearance_elements:
         return linear_time_response(network, force, t_s)
     if solver == "compiled":

@@ -49,6 +49,9 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=f"Several commands can run in one process, one after the other: "
         f"hydromount COMMAND ... {THEN} COMMAND ...",
     )
+    from hydromount import __version__
+
+    parser.add_argument("--version", action="version", version=f"hydromount {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in SUBCOMMANDS:
         ADD_COMMAND[name](sub)

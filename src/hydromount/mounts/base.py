@@ -28,9 +28,21 @@ class MountSubsystem(ABC):
 
 
 def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None) -> MountSubsystem:
-    """Build the mount sub-system that a validated mount spec describes. ``nominal_amplitude_pp_m``
-    is the mount amplitude [m, p-p] at which an approximate model evaluates its describing-function
-    b_ie (ignored by the other mounts)."""
+    """Build the mount sub-system that a validated mount spec describes.
+
+    Parameters
+    ----------
+    spec : MountSpec
+        From :func:`hydromount.load_mount`.
+    nominal_amplitude_pp_m : float, optional
+        Mount amplitude [m, peak-to-peak] at which an approximate model (Eqs. 7-12) evaluates its
+        describing-function b_ie; ignored by the other mounts.
+
+    Returns
+    -------
+    MountSubsystem
+        What :func:`hydromount.assemble` plugs into the vehicle's mount slot.
+    """
     from hydromount.mounts.nonlinear import ApproximateMount, FluidMount, HydraulicBushing
     from hydromount.mounts.quasi_linear import QuasiLinearMount
     from hydromount.mounts.rubber import RubberMount

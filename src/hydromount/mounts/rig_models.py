@@ -18,7 +18,21 @@ def has_rig_model(spec) -> bool:
 
 
 def rig_model(spec, amplitude_pp_m: float):
-    """The clearance model of a fluid, approximate or bushing spec at a nominal amplitude [m p-p]."""
+    """The clearance model of a non-linear mount on the rig.
+
+    Parameters
+    ----------
+    spec : FluidMountSpec, ApproximateMountSpec or HydraulicBushingSpec
+        From :func:`hydromount.load_mount`.
+    amplitude_pp_m : float
+        Nominal amplitude [m, peak-to-peak] at which an approximate model's describing-function
+        b_ie (Eqs. 11-12) is evaluated; the fluid model ignores it.
+
+    Returns
+    -------
+    ClearanceModel
+        What :func:`hydromount.steady_state` and the integrators take.
+    """
     if isinstance(spec, FluidMountSpec):
         return FluidMountModel(spec)
     if isinstance(spec, HydraulicBushingSpec):

@@ -166,8 +166,34 @@ def apply_overrides(data: dict, overrides: Mapping[str, object], path: Path | st
 
 
 def load_vehicle(path: Path | str, overrides: Mapping[str, object] | None = None) -> VehicleSpec:
-    """Read a vehicle file (Table 2 layout) and return it validated, in SI; ``overrides`` replaces
-    values first (:func:`apply_overrides`)."""
+    """Read a vehicle file (Table 2 layout) and return it validated, in SI.
+
+    Parameters
+    ----------
+    path : str or Path
+        YAML file: ``masses`` (label, role, mass, position), ``connections`` (symbol, between,
+        stiffness, damping) and ``mount_slot``, quantities with units ("22 N/mm", "125 kg").
+    overrides : mapping, optional
+        Dotted keys and values replaced before validation (:func:`apply_overrides`), e.g.
+        ``{"masses.engine.mass": "150 kg"}``.
+
+    Returns
+    -------
+    VehicleSpec
+        The validated vehicle, every quantity in SI (kg, N/m, N-s/m, m).
+
+    Raises
+    ------
+    ParameterErrors
+        Naming the file, the key and the problem, for every invalid entry.
+
+    Examples
+    --------
+    >>> from hydromount import load_vehicle
+    >>> vehicle = load_vehicle("params/vehicle_half.yaml")
+    >>> vehicle.masses["engine"].mass, vehicle.connections["front_suspension"].stiffness
+    (125.0, 22000.0)
+    """
     path = Path(path)
     data = apply_overrides(read_yaml_mapping(path), overrides or {}, path)
     vehicle = _validate(VehicleSpec, data, path)
@@ -178,9 +204,28 @@ def load_vehicle(path: Path | str, overrides: Mapping[str, object] | None = None
 def load_mount(path: Path | str, overrides: Mapping[str, object] | None = None) -> MountSpec:
     """Read a mount file; its ``type`` key selects the sub-system. Returned validated, in SI.
 
-    ``overrides`` replaces values first (:func:`apply_overrides`). For an approximate mount, a key
-    that is not one of its own goes to the fluid model it is computed from, so one sweep parameter
-    (``decoupler_gap``) means the same physical change in both models."""
+    Parameters
+    ----------
+    path : str or Path
+        YAML file whose ``type`` is rubber (Fig. 1(b)), quasi_linear (Fig. 1(c)), fluid (Eqs. 1-6),
+        approximate (Eqs. 7-12), dynamic_stiffness_table or hydraulic_bushing.
+    overrides : mapping, optional
+        Dotted keys and values replaced first (:func:`apply_overrides`). For an approximate mount, a
+        key that is not one of its own goes to the fluid model it is computed from, so one sweep
+        parameter (``decoupler_gap``) means the same physical change in both models.
+
+    Returns
+    -------
+    MountSpec
+        The validated spec of that type, in SI (``mount_from_spec`` builds the sub-system).
+
+    Examples
+    --------
+    >>> from hydromount import load_mount
+    >>> spec = load_mount("params/mount_quasilinear_D.yaml")
+    >>> spec.type, spec.k_1, spec.m_ie
+    ('quasi_linear', 344000.0, 37.6)
+    """
     path = Path(path)
     overrides = dict(overrides or {})
     data = read_yaml_mapping(path)

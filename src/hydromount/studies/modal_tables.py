@@ -21,10 +21,32 @@ def labelled_modes(network: Network) -> tuple[ModalResult, list[str]]:
 
 
 def modal_table(network: Network, labelled: tuple[ModalResult, list[str]] | None = None) -> pd.DataFrame:
-    """Columns: index, mode, fn_hz, zeta_pct, damped_fn_hz, eigenvalue_re, eigenvalue_im
-    [1/s], dominant_dof (largest kinetic-energy share), ke_share_dominant [-] and
-    time_constant_s. Overdamped motions (real eigenvalues p, none in the paper's models) follow
-    the modes as rows "Overdamped (real pole)" with only time_constant_s = -1/p [s] set."""
+    """One row per damped mode, named (Tables 3 and 4 for the paper's vehicle).
+
+    Parameters
+    ----------
+    network : Network
+        A linear model.
+    labelled : (ModalResult, list of str), optional
+        Modes and names already computed (:func:`labelled_modes`, or one step of
+        :func:`hydromount.track_mode_labels`).
+
+    Returns
+    -------
+    DataFrame
+        Columns index, mode, fn_hz [Hz], zeta_pct [%], damped_fn_hz [Hz], eigenvalue_re,
+        eigenvalue_im [1/s], dominant_dof (largest kinetic-energy share), ke_share_dominant [-] and
+        time_constant_s [s]. Overdamped motions (real eigenvalues p, none in the paper's models)
+        follow as rows "Overdamped (real pole)" with only time_constant_s = -1/p set.
+
+    Examples
+    --------
+    >>> from hydromount import load_network, modal_table
+    >>> table = modal_table(load_network("params/vehicle_half.yaml", "params/mount_quasilinear_D.yaml"))
+    >>> list(table["mode"])  # doctest: +NORMALIZE_WHITESPACE
+    ['Vehicle bounce', 'Coupled mode I (in phase)', 'Rear wheel hop', 'Front wheel hop',
+     'Vehicle pitch', 'Coupled mode II (out of phase)', 'Body bending']
+    """
     modal, labels = labelled or labelled_modes(network)
     rows = []
     for index, (mode, label) in enumerate(zip(modal.modes, labels, strict=True), start=1):

@@ -87,7 +87,22 @@ def estimate_quasi_linear(
 
 
 def write_mount_file(spec: QuasiLinearMountSpec, path: Path | str, comment: str = "") -> None:
-    """Write a quasi-linear mount as a parameter file in the paper's units (N/mm, N-s/m, kg, mm)."""
+    """Write a quasi-linear mount (Fig. 1(c)) as a parameter file in the paper's units.
+
+    Parameters
+    ----------
+    spec : QuasiLinearMountSpec
+        E.g. ``estimate_quasi_linear(...).spec``.
+    path : str or Path
+        The YAML file to write: k_r, k_1 in N/mm, b_r, b_ie in N-s/m, m_ie in kg, the excitation
+        amplitude in mm p-p; :func:`hydromount.load_mount` reads it back.
+    comment : str
+        Lines written first, each as a ``#`` comment.
+
+    Returns
+    -------
+    None
+    """
     data = {
         "type": spec.type,
         "name": spec.name,

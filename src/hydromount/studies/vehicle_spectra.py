@@ -184,8 +184,25 @@ def build_vehicle(
     variant: MountVariant = MountVariant(),
     nominal_amplitude_pp_m: float | None = None,
 ) -> Network:
-    """The vehicle with the mount of ``mount_file`` (changed by ``variant``) in its mount slot. An
-    approximate model's nominal amplitude defaults to :func:`nominal_mount_amplitude_pp_m`."""
+    """The vehicle with any mount in its slot, ready for :func:`hydromount.time_response`.
+
+    Parameters
+    ----------
+    vehicle_file, mount_file : str or Path
+        Parameter files.
+    force : HarmonicForce
+        The engine force [N] (it sets an approximate mount's nominal amplitude).
+    variant : MountVariant
+        Switches for a non-linear mount (decoupler, vacuum stage, turbulent track, cavitation).
+    nominal_amplitude_pp_m : float, optional
+        An approximate model's nominal amplitude [m, p-p]; default
+        :func:`nominal_mount_amplitude_pp_m`.
+
+    Returns
+    -------
+    Network
+        The assembled model (with clearance elements for a fluid or approximate mount).
+    """
     vehicle = load_vehicle(vehicle_file)
     spec = variant.apply(load_mount(mount_file))
     if nominal_amplitude_pp_m is None:
