@@ -27,7 +27,7 @@ def _lock() -> dict[str, str]:
 
 def _direct_dependencies() -> list[str]:
     project = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]
-    names = project["dependencies"] + project["optional-dependencies"]["dev"]
+    names = project["dependencies"] + [n for extra in project["optional-dependencies"].values() for n in extra]
     return [_normalise(re.split(r"[<>=!~\[ ]", n)[0]) for n in names]
 
 

@@ -92,7 +92,7 @@ def complex_modes(network: Network) -> ModalResult:
     -------
     ModalResult
         ``modes``: one :class:`Mode` per complex-conjugate pair, ascending in f_n, each with
-        ``freq_hz`` (|lambda| / 2 pi [Hz]), ``zeta_pct`` [%] and a complex ``shape``;
+        ``freq_hz`` (abs(lambda) / 2 pi [Hz]), ``zeta_pct`` [%] and a complex ``shape``;
         ``real_poles``: overdamped motions [1/s].
 
     Examples
