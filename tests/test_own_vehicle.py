@@ -277,3 +277,81 @@ def test_the_suv_with_a_non_linear_mount_in_a_linear_command_is_a_one_line_error
     out = tmp_path / "m.csv"
     assert main(["modal", "--vehicle", str(SUV), "--mount", str(SUV_MOUNTS["fluid"]), "--out", str(out)]) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1 and not out.exists()
+
+
+# ---- estimate --mount-out, plot options, --pair -------------------------------------------------
+
+
+def test_estimate_writes_a_mount_file_that_gives_back_the_mount(tmp_path):
+    """Mount D's exact K* -> estimate --mount-out -> a parameter file with mount D's parameters,
+    which modal reads: the loop measured K* -> mount -> vehicle."""
+    stiffness, fitted, mount_file = tmp_path / "k.csv", tmp_path / "e.csv", tmp_path / "q.yaml"
+    assert (
+        main(["stiffness", "--mount", str(QUASI_LINEAR_FILE), "--amplitude-pp-mm", "2", "--out", str(stiffness)]) == 0
+    )
+    assert main(["estimate", "--stiffness", str(stiffness), "--out", str(fitted), "--mount-out", str(mount_file)]) == 0
+    written, original = load_mount(mount_file), load_mount(QUASI_LINEAR_FILE)
+    for name in ("k_r", "b_r", "k_1", "b_ie", "m_ie"):
+        assert getattr(written, name) == pytest.approx(getattr(original, name), rel=1e-6), name
+    assert written.excitation_pp == pytest.approx(2e-3)
+    assert "N/mm" in mount_file.read_text()  # paper units
+    modes = tmp_path / "m.csv"
+    assert main(["modal", "--vehicle", str(VEHICLE_FILE), "--mount", str(mount_file), "--out", str(modes)]) == 0
+    assert "Coupled mode II (out of phase)" in set(pd.read_csv(modes)["mode"])
+
+
+def test_estimate_mount_out_needs_one_amplitude_and_writes_nothing_otherwise(tmp_path, capsys):
+    stiffness, fitted, mount_file = tmp_path / "k.csv", tmp_path / "e.csv", tmp_path / "q.yaml"
+    arguments = ["stiffness", "--mount", str(QUASI_LINEAR_FILE), "--amplitude-pp-mm", "1", "--amplitude-pp-mm", "2"]
+    assert main([*arguments, "--out", str(stiffness)]) == 0
+    capsys.readouterr()
+    code = main(["estimate", "--stiffness", str(stiffness), "--out", str(fitted), "--mount-out", str(mount_file)])
+    err = capsys.readouterr().err.strip()
+    assert code == EXIT_BAD_INPUT and len(err.splitlines()) == 1 and "--mount-out" in err
+    assert not fitted.exists() and not mount_file.exists()
+
+
+def test_plot_frequency_view_limits_and_logs_every_frequency_axis():
+    from hydromount.plots import frf_figure, set_frequency_view
+
+    freq = np.linspace(1.0, 50.0, 50)
+    table = pd.DataFrame(
+        {"response": "engine", "excitation": "engine", "mount": "m", "quantity": "accelerance", "freq_hz": freq,
+         "re": np.cos(freq), "im": np.sin(freq), "mag_db": -20 + 0 * freq}
+    )  # fmt: skip
+    fig = set_frequency_view(frf_figure(table), 5.0, 20.0, log=True)
+    frequency_axes = [ax for ax in fig.axes if getattr(ax, "hydromount_frequency_axis", False)]
+    assert frequency_axes  # the magnitude panel at least (the phase panel shares it)
+    for ax in fig.axes:
+        if ax.get_lines():
+            assert ax.get_xscale() == "log" and ax.get_xlim() == pytest.approx((5.0, 20.0))
+    assert len(fig.axes[0].get_lines()) == 1 and len(fig.axes[1].get_lines()) == 1  # magnitude and phase
+
+
+def test_plot_frequency_range_must_be_increasing(tmp_path, capsys):
+    frf_file = tmp_path / "f.csv"
+    arguments = ["frf", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--freq-step-hz", "1"]
+    assert main([*arguments, "--out", str(frf_file)]) == 0
+    out = tmp_path / "f.png"
+    code = main(["plot-frf", "--frf", str(frf_file), "--freq-min-hz", "20", "--freq-max-hz", "5", "--out", str(out)])
+    assert code == EXIT_BAD_INPUT and "need min < max" in capsys.readouterr().err and not out.exists()
+
+
+def test_forcing_frequency_is_read_from_a_record_with_a_decaying_transient():
+    from hydromount.analysis.spectra import forcing_frequency_hz
+
+    t_s = np.arange(4000) / 200.0
+    signal = 700 * np.sin(2 * np.pi * 7.3 * t_s) + 3000 * np.exp(-t_s) * np.sin(2 * np.pi * 1.1 * t_s)
+    assert forcing_frequency_hz(t_s, signal) == pytest.approx(7.3, abs=2e-3)
+    with pytest.raises(ValueError, match="constant"):
+        forcing_frequency_hz(t_s, np.ones_like(t_s))
+
+
+def test_a_single_name_pair_is_refused(tmp_path, capsys):
+    out = tmp_path / "f.csv"
+    code = main(
+        ["frf", "--vehicle", str(VEHICLE_FILE), "--mount", f"r={RUBBER_FILE}", "--pair", "body", "--out", str(out)]
+    )
+    err = capsys.readouterr().err.strip()
+    assert code == EXIT_BAD_INPUT and not out.exists()
+    assert len(err.splitlines()) == 1 and "--pair body" in err and "RESPONSE:EXCITATION" in err

@@ -51,3 +51,27 @@ def amplitude_spectrum(signal: np.ndarray, sample_rate_hz: float, window_name: s
     if n % 2 == 0:
         amplitude[-1] /= 2.0  # the Nyquist bin has no mirror image
     return np.fft.rfftfreq(n, d=1.0 / sample_rate_hz), amplitude
+
+
+def forcing_frequency_hz(t_s: np.ndarray, signal: np.ndarray) -> float:
+    """The frequency [Hz] of the strongest steady line of a uniformly sampled record: the peak of
+    the Hann-windowed spectrum of its last half (where the start-up transient has decayed), refined
+    by a parabola through the log magnitudes of the peak bin and its neighbours (to a small fraction
+    of the bin, 1 / (half the record length)). A ValueError for a record too short or flat."""
+    t_s = np.asarray(t_s, dtype=float)
+    signal = np.asarray(signal, dtype=float)
+    order = np.argsort(t_s)
+    t_s, signal = t_s[order], signal[order]
+    tail = signal[len(signal) // 2 :]
+    if len(tail) < 8:
+        raise ValueError(f"the record has {len(signal)} samples; its frequency needs at least 16")
+    dt = float(np.median(np.diff(t_s)))
+    magnitude = np.abs(np.fft.rfft((tail - tail.mean()) * np.hanning(len(tail))))
+    k = int(np.argmax(magnitude[1:])) + 1
+    if magnitude[k] == 0.0:
+        raise ValueError("the record is constant: it has no forcing frequency")
+    shift = 0.0
+    if 1 <= k < len(magnitude) - 1 and np.all(magnitude[k - 1 : k + 2] > 0):
+        a, b, c = np.log(magnitude[k - 1 : k + 2])
+        shift = 0.5 * (a - c) / (a - 2 * b + c) if a - 2 * b + c != 0 else 0.0
+    return float((k + shift) / (len(tail) * dt))

@@ -97,6 +97,31 @@ def figure_output(p: argparse.ArgumentParser) -> None:
     )
 
 
+def plot_frequency_options(p: argparse.ArgumentParser) -> None:
+    """--freq-min-hz, --freq-max-hz and --log-freq for the commands that plot against frequency."""
+    p.add_argument("--freq-min-hz", type=float, help="lowest frequency shown [Hz] (default: the data's)")
+    p.add_argument("--freq-max-hz", type=float, help="highest frequency shown [Hz] (default: the figure's)")
+    p.add_argument("--log-freq", action="store_true", help="logarithmic frequency axis")
+
+
+def frequency_view(args) -> tuple[float | None, float | None]:
+    """The checked range of :func:`plot_frequency_options` (None: that end as the figure has it)."""
+    for option, value in (("--freq-min-hz", args.freq_min_hz), ("--freq-max-hz", args.freq_max_hz)):
+        if value is not None:
+            finite_positive(option, value)
+    if None not in (args.freq_min_hz, args.freq_max_hz) and args.freq_min_hz >= args.freq_max_hz:
+        raise UsageError(f"--freq-min-hz/--freq-max-hz: need min < max, got {args.freq_min_hz:g}, {args.freq_max_hz:g}")
+    return args.freq_min_hz, args.freq_max_hz
+
+
+def save_with_view(fig, args) -> None:
+    """Apply the frequency view of ``args`` to ``fig`` and save it to ``args.out``."""
+    from hydromount.plots import set_frequency_view
+
+    low, high = frequency_view(args)
+    save(set_frequency_view(fig, low, high, args.log_freq), args.out)
+
+
 def model_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--vehicle", required=True, help="vehicle parameter file (YAML, Table 2 layout)")
     p.add_argument("--mount", required=True, help="mount parameter file (YAML; its 'type' selects the model)")

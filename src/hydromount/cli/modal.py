@@ -12,13 +12,16 @@ from hydromount.cli.common import (
     force_record_options,
     freq_options,
     frequencies,
+    frequency_view,
     key_value,
     model_options,
     mount_files,
     numeric,
     paper_option,
+    plot_frequency_options,
     read_csv,
     save,
+    save_with_view,
 )
 from hydromount.cli.rig import _rig_errors
 from hydromount.errors import UsageError
@@ -144,7 +147,10 @@ def cmd_frf(args) -> None:
 
 
 def _pair(text: str) -> tuple[str, str]:
-    return tuple(text.split(":", 1)) if ":" in text else (text, text)
+    """RESPONSE:EXCITATION; a single name is refused (is it the response, the force, or both?)."""
+    if ":" not in text:
+        raise UsageError(f"--pair {text}: give RESPONSE:EXCITATION, e.g. {text}:{text} for the driving point")
+    return tuple(text.split(":", 1))
 
 
 def cmd_spectra(args) -> None:
@@ -169,7 +175,8 @@ def cmd_plot_frf(args) -> None:
     unknown = sorted(set(table["quantity"]) - set(QUANTITY_AXIS))
     if unknown:
         raise UsageError(f"{args.frf}: quantity: unknown {unknown}; expected one of {', '.join(QUANTITY_AXIS)}")
-    save(frf_figure(table, args.title, phase=not args.magnitude_only), args.out)
+    frequency_view(args)
+    save_with_view(frf_figure(table, args.title, phase=not args.magnitude_only), args)
 
 
 def cmd_plot_spectra(args) -> None:
@@ -177,11 +184,12 @@ def cmd_plot_spectra(args) -> None:
 
     table = read_csv(args.spectra, SPECTRA_COLUMNS, "a table from 'hydromount spectra'")
     numeric(table, args.spectra, ("freq_hz", "mag_db"))
+    frequency_view(args)
     try:
-        fig = spectra_figure(table, args.dof or None, args.title)
+        fig = spectra_figure(table, args.dof or None, args.title, args.freq_max_hz or 50.0)
     except KeyError as exc:
         raise UsageError(f"{args.spectra}: dof: {exc.args[0]}") from None
-    save(fig, args.out)
+    save_with_view(fig, args)
 
 
 # ---- parsers --------------------------------------------------------------------------------------
@@ -331,6 +339,7 @@ def add_plot_frf(sub) -> None:
     )
     p.add_argument("--frf", required=True, help="CSV from 'hydromount frf'")
     p.add_argument("--magnitude-only", action="store_true", help="leave out the phase row")
+    plot_frequency_options(p)
     figure_output(p)
     p.set_defaults(run=cmd_plot_frf)
 
@@ -341,6 +350,7 @@ def add_plot_spectra(sub) -> None:
     )
     p.add_argument("--spectra", required=True, help="CSV from 'hydromount spectra'")
     p.add_argument("--dof", action="append", help="DOF to plot; repeatable (default: every DOF all mounts share)")
+    plot_frequency_options(p)
     figure_output(p)
     p.set_defaults(run=cmd_plot_spectra)
 

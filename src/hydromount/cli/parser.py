@@ -49,9 +49,9 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=f"Several commands can run in one process, one after the other: "
         f"hydromount COMMAND ... {THEN} COMMAND ...",
     )
-    from hydromount import __version__
+    import hydromount  # the package itself (its __init__ is light: the exports load on first use)
 
-    parser.add_argument("--version", action="version", version=f"hydromount {__version__}")
+    parser.add_argument("--version", action="version", version=f"hydromount {hydromount.__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in SUBCOMMANDS:
         ADD_COMMAND[name](sub)

@@ -84,7 +84,51 @@ def cmd_estimate(args) -> None:
         fitted = estimate_table(table, args.freq_min_hz, args.freq_max_hz)
     except ValueError as exc:
         raise UsageError(f"{args.stiffness}: {exc}") from None
+    if args.mount_out:
+        _check_mount_out(args, table, fitted)
     write_csv(fitted, args.out)
+    if args.mount_out:
+        _write_estimated_mount(args, fitted.iloc[0])
+
+
+def _check_mount_out(args, table, fitted) -> None:
+    """--mount-out needs one fit, at a known amplitude (checked before anything is written)."""
+    import numpy as np
+
+    if args.mount_out == args.out:
+        raise UsageError("--mount-out: needs its own file, not --out's")
+    if "amplitude_pp_mm" not in table.columns:
+        raise UsageError(f"{args.stiffness}: amplitude_pp_mm: --mount-out needs the amplitude the K* was measured at")
+    if len(fitted) != 1:
+        raise UsageError(
+            f"--mount-out: {args.stiffness} holds {len(fitted)} (model, amplitude) groups; it writes one mount, "
+            "so give a table of one amplitude of one model"
+        )
+    if not all(np.isfinite(float(fitted.iloc[0][p])) and float(fitted.iloc[0][p]) > 0 for p in _QL_PARAMETERS):
+        raise UsageError(f"{args.stiffness}: the fit did not give five positive parameters; no mount written")
+
+
+_QL_PARAMETERS = ("k_r", "b_r", "k_1", "b_ie", "m_ie")
+
+
+def _write_estimated_mount(args, row) -> None:
+    from hydromount.analysis.estimation import QuasiLinearFit
+    from hydromount.studies.quasi_linear_estimate import quasi_linear_spec, write_mount_file
+
+    fit = QuasiLinearFit(
+        *(float(row[p]) for p in _QL_PARAMETERS), rms_relative_misfit=float(row["rms_relative_misfit"])
+    )
+    amplitude_pp_m = float(row["amplitude_pp_mm"]) * 1e-3
+    model = f" of {row['model']}" if "model" in row.index else ""
+    spec = quasi_linear_spec(
+        fit, amplitude_pp_m, f"quasi-linear estimate{model} at X = {amplitude_pp_m * 1e3:g} mm", f"{args.stiffness}"
+    )
+    write_mount_file(
+        spec,
+        args.mount_out,
+        f"Quasi-linear mount (Fig. 1(c)) fitted by 'hydromount estimate' to the K* of {args.stiffness}\n"
+        f"(rms relative misfit {fit.rms_relative_misfit:.3g}); read by 'hydromount modal', 'frf', 'vehicle'.",
+    )
 
 
 def cmd_plot_stiffness(args) -> None:
@@ -180,6 +224,11 @@ def add_estimate(sub) -> None:
     p.add_argument("--stiffness", required=True, help="dynamic-stiffness CSV, measured or virtual")
     p.add_argument("--freq-min-hz", type=float, default=0.0, help="lowest frequency used (default: all)")
     p.add_argument("--freq-max-hz", type=float, default=float("inf"), help="highest frequency used (default: all)")
+    p.add_argument(
+        "--mount-out",
+        help="also write the fitted mount as a quasi-linear parameter file (YAML, paper units) that 'modal', "
+        "'frf' and 'vehicle' read; the table must hold one amplitude of one model",
+    )
     csv_output(p)
     p.set_defaults(run=cmd_estimate)
 

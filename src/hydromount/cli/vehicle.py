@@ -10,11 +10,13 @@ from hydromount.cli.common import (
     finite_positive,
     force_and_record,
     force_record_options,
+    frequency_view,
     model_options,
     models,
     numeric,
+    plot_frequency_options,
     read_csv,
-    save,
+    save_with_view,
 )
 from hydromount.errors import UsageError
 
@@ -97,10 +99,12 @@ def cmd_plot_vehicle(args) -> None:
     if args.quantity not in VEHICLE_QUANTITY_AXIS:
         raise UsageError(f"--quantity: one of {', '.join(VEHICLE_QUANTITY_AXIS)}")
     try:
-        fig = vehicle_spectra_figure(table, models("--models", args.models), args.quantity, args.title)
+        fig = vehicle_spectra_figure(
+            table, models("--models", args.models), args.quantity, args.title, frequency_view(args)[1] or 50.0
+        )
     except KeyError as exc:
         raise UsageError(f"{args.spectra}: model: {exc.args[0]}") from None
-    save(fig, args.out)
+    save_with_view(fig, args)
 
 
 def cmd_plot_transmitted_force(args) -> None:
@@ -110,13 +114,27 @@ def cmd_plot_transmitted_force(args) -> None:
     spectra = read_csv(args.spectra, VEHICLE_SPECTRA_COLUMNS, "a table from 'hydromount vehicle --spectra-out'")
     numeric(time, args.time, ("t_s", "value"))
     numeric(spectra, args.spectra, ("freq_hz", "mag_db"))
-    finite_positive("--force-freq-hz", args.force_freq_hz)
     labels = models("--models", args.models)
     for path, table in ((args.time, time), (args.spectra, spectra)):
         found = set(table.loc[table["quantity"] == "transmitted_force", "model"])
         if not set(labels) <= found:
             raise UsageError(f"{path}: model: no transmitted force of {sorted(set(labels) - found)}")
-    save(transmitted_force_figure(time, spectra, labels, args.force_freq_hz, title=args.title), args.out)
+    if args.force_freq_hz is not None:
+        finite_positive("--force-freq-hz", args.force_freq_hz)
+        force_freq_hz = args.force_freq_hz
+    else:
+        from hydromount.analysis.spectra import forcing_frequency_hz
+
+        force = time[(time["quantity"] == "transmitted_force") & (time["model"] == labels[0])]
+        try:
+            force_freq_hz = forcing_frequency_hz(force["t_s"].to_numpy(), force["value"].to_numpy())
+        except ValueError as exc:
+            raise UsageError(f"{args.time}: {exc}; give --force-freq-hz") from None
+        print(f"forcing frequency read from {args.time}: {force_freq_hz:.6g} Hz")
+    fig = transmitted_force_figure(
+        time, spectra, labels, force_freq_hz, title=args.title, freq_max_hz=frequency_view(args)[1] or 50.0
+    )
+    save_with_view(fig, args)
 
 
 # ---- parsers --------------------------------------------------------------------------------------
@@ -170,6 +188,7 @@ def add_plot_vehicle(sub) -> None:
     p.add_argument("--spectra", required=True, help="CSV from 'hydromount vehicle --spectra-out' (concatenated)")
     p.add_argument("--models", required=True, help="comma-separated model labels, first the reference")
     p.add_argument("--quantity", default="acceleration", help="acceleration, velocity, displacement")
+    plot_frequency_options(p)
     figure_output(p)
     p.set_defaults(run=cmd_plot_vehicle)
 
@@ -183,7 +202,12 @@ def add_plot_transmitted_force(sub) -> None:
     p.add_argument("--time", required=True, help="time histories from 'hydromount vehicle --time-out'")
     p.add_argument("--spectra", required=True, help="spectra from 'hydromount vehicle --spectra-out'")
     p.add_argument("--models", required=True, help="comma-separated model labels")
-    p.add_argument("--force-freq-hz", type=float, default=10.0, help="forcing frequency [Hz] (default: %(default)s)")
+    p.add_argument(
+        "--force-freq-hz",
+        type=float,
+        help="forcing frequency [Hz] (default: read from the last half of the first model's F_T record)",
+    )
+    plot_frequency_options(p)
     figure_output(p)
     p.set_defaults(run=cmd_plot_transmitted_force)
 

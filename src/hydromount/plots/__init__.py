@@ -53,6 +53,7 @@ from hydromount.plots.style import (  # noqa: E402
     plt,
     save_figure,
     save_figure_as,
+    set_frequency_view,
 )
 
 __all__ = [
@@ -84,6 +85,7 @@ __all__ = [
     "plt",
     "save_figure",
     "save_figure_as",
+    "set_frequency_view",
     "spectra_figure",
     "stiffness_difference_figure",
     "stiffness_figure",

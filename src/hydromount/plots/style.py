@@ -146,3 +146,20 @@ def _frequency_axis(ax, freq_max_hz: float, freq_min_hz: float = 0.0) -> None:
     """0 (or the grid's start) to a little past the last frequency, so that a line at the last
     frequency (the 5th harmonic at 50 Hz) is not hidden in the axis edge."""
     ax.set_xlim(freq_min_hz, freq_max_hz * 1.04)
+    ax.hydromount_frequency_axis = True  # for set_frequency_view
+
+
+def set_frequency_view(fig, freq_min_hz: float | None = None, freq_max_hz: float | None = None, log: bool = False):
+    """Limit every frequency axis of ``fig`` to [freq_min_hz, freq_max_hz] [Hz] (None: keep that end),
+    on a logarithmic scale with ``log`` (the lower end then defaults to the lowest positive frequency
+    plotted)."""
+    for ax in fig.axes:
+        if not getattr(ax, "hydromount_frequency_axis", False):
+            continue
+        low, high = ax.get_xlim()
+        if log:
+            positive = [x for line in ax.get_lines() for x in line.get_xdata() if x > 0]
+            ax.set_xscale("log")
+            low = min(positive) if positive else 1.0
+        ax.set_xlim(freq_min_hz if freq_min_hz is not None else low, freq_max_hz if freq_max_hz is not None else high)
+    return fig

@@ -40,9 +40,9 @@ class QuasiLinearEstimate:
         return f"{values} (rms misfit {self.fit.rms_relative_misfit:.3g})"
 
 
-def _paper_value(name: str, si: float) -> str:
+def _paper_value(name: str, si: float, digits: int = 6) -> str:
     scale, unit = _PAPER_UNITS[name]
-    return f"{si * scale:.6g} {unit}"
+    return f"{si * scale:.{digits}g} {unit}"
 
 
 def quasi_linear_spec(fit: QuasiLinearFit, amplitude_pp_m: float, name: str, source: str = "") -> QuasiLinearMountSpec:
@@ -53,7 +53,7 @@ def quasi_linear_spec(fit: QuasiLinearFit, amplitude_pp_m: float, name: str, sou
         name=name,
         source=source,
         excitation_pp=f"{amplitude_pp_m * 1e3!r} mm",
-        **{p: _paper_value(p, getattr(fit, p)) for p in _PAPER_UNITS},
+        **{p: _paper_value(p, getattr(fit, p), 12) for p in _PAPER_UNITS},
     )
 
 
@@ -108,7 +108,7 @@ def write_mount_file(spec: QuasiLinearMountSpec, path: Path | str, comment: str 
         "name": spec.name,
         "source": spec.source,
         "excitation_pp": f"{spec.excitation_pp * 1e3:.6g} mm",
-        **{p: _paper_value(p, getattr(spec, p)) for p in _PAPER_UNITS},
+        **{p: _paper_value(p, getattr(spec, p), 12) for p in _PAPER_UNITS},
     }
     header = "".join(f"# {line}\n" for line in comment.splitlines())
     Path(path).write_text(header + yaml.safe_dump(data, sort_keys=False))
