@@ -142,25 +142,18 @@ def fig10_variant(wildcards):
 # ---- design sweeps (rules/sweeps.smk) ---------------------------------------------------------------
 # By the name in each sweep file. Reading a sweep file is cheap (its points are only counted here;
 # rule sweep_plan validates them), and the chunk count fixes the DAG.
+# Read with PyYAML alone (hydromount.sweeps.dag), so that the Snakefile parses with nothing but
+# Snakemake installed (`snakemake --sdm conda` from a plain Snakemake: the package's numpy and
+# pydantic models are the rules' conda environment's, not this process's).
 sys.path.insert(0, f"{workflow.basedir}/src")
-from hydromount.sweeps.spec import load_sweep  # noqa: E402
+from hydromount.sweeps.dag import read_sweep_dag  # noqa: E402
 
-SWEEPS = {sweep.name: sweep for sweep in map(load_sweep, config.get("sweeps", []))}
+SWEEPS = {sweep.name: sweep for sweep in map(read_sweep_dag, config.get("sweeps", []))}
 
 
 def sweep_inputs(wildcards):
     """The sweep file and every parameter file its points read (a change to one reruns the sweep)."""
-    from hydromount.yaml_files import read_yaml_mapping
-
-    sweep = SWEEPS[wildcards.sweep]
-    files = [str(sweep.path), str(sweep.vehicle_file)]
-    for mount in sweep.spec.mounts:
-        path = sweep.mount_file(mount)
-        files.append(str(path))
-        fluid_model = read_yaml_mapping(path).get("fluid_model")  # an approximate mount's source
-        if isinstance(fluid_model, str):
-            files.append(str((path.parent / fluid_model).resolve()))
-    return files
+    return SWEEPS[wildcards.sweep].input_files()
 
 
 def sweep_file(wildcards):
