@@ -194,3 +194,35 @@ def test_eight_mass_layout_names_the_seat_and_subframe_modes_from_their_labels(t
     assert by_name.loc["Subframe bounce", "dominant_dof"] == "subframe"
     if mount_file == RUBBER_FILE:  # the quasi-linear pitch is the documented exception (module docstring)
         _assert_consistent(network, table)
+
+
+def test_a_body_of_four_masses_names_its_modes_by_sign_changes(tmp_path):
+    """With the centre body split in two, the fourth body mode changes sign three times along the
+    body: a second bending, not a second pitch."""
+    import numpy as np
+
+    from hydromount.model import load_network
+    from hydromount.studies.modal_tables import modal_table
+
+    vehicle = yaml.safe_load(VEHICLE_FILE.read_text())
+    vehicle["masses"]["center_body"].update({"mass": "135 kg", "position": "0.93 m"})
+    vehicle["masses"]["center_body_2"] = {"label": "Centre body (rear)", "role": "body", "mass": "135 kg",
+                                          "position": "1.87 m"}  # fmt: skip
+    vehicle["connections"]["center_flexure"] = {"symbol": "k44", "between": ["center_body", "center_body_2"],
+                                                "stiffness": "3,800 N/mm", "damping": "75 N-s/m"}  # fmt: skip
+    vehicle["connections"]["rear_flexure"]["between"] = ["center_body_2", "rear_body"]
+    path = tmp_path / "vehicle_4_body.yaml"
+    path.write_text(yaml.safe_dump(vehicle))
+    network = load_network(path, RUBBER_FILE)
+    table = modal_table(network)
+    assert set(table["mode"]) == PHYSICAL_RUBBER | {"Body bending 2"}
+    _assert_consistent(network, table)
+    # the sign changes themselves, along the body front to rear, in the real part of the damped shape
+    from hydromount.analysis.modal import complex_modes
+
+    body = [k for _, k in sorted((n.position_m, k) for k, n in enumerate(network.nodes) if n.role == "body")]
+    for mode, name in zip(complex_modes(network).modes, table["mode"], strict=True):
+        if name in ("Vehicle pitch", "Body bending", "Body bending 2"):
+            signs = np.sign(mode.shape.real[body])
+            expected = {"Vehicle pitch": 1, "Body bending": 2, "Body bending 2": 3}[name]
+            assert int(np.sum(signs[1:] != signs[:-1])) == expected, (name, mode.shape.real[body])
