@@ -355,3 +355,12 @@ def test_a_single_name_pair_is_refused(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert code == EXIT_BAD_INPUT and not out.exists()
     assert len(err.splitlines()) == 1 and "--pair body" in err and "RESPONSE:EXCITATION" in err
+
+
+def test_modal_of_the_suvs_approximate_mount_through_its_estimate(tmp_path, capsys):
+    out = tmp_path / "m.csv"
+    arguments = ["modal", "--vehicle", str(SUV), "--mount", str(SUV_MOUNTS["approximate"]), "--out", str(out)]
+    assert main([*arguments, "--linearise-at-pp-mm", "2"]) == 0
+    assert capsys.readouterr().out.startswith("mount: quasi-linear estimate of")
+    modes = set(pd.read_csv(out)["mode"])
+    assert {"Coupled mode I (in phase)", "Coupled mode II (out of phase)", "Vehicle pitch"} <= modes

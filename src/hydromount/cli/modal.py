@@ -35,7 +35,14 @@ def cmd_modal(args) -> None:
     from hydromount.studies.modal_tables import labelled_modes, modal_table, mode_shape_table
     from hydromount.studies.responses import lumped_network
 
-    network = lumped_network(args.vehicle, args.mount)
+    stand_ins = _stand_ins(args, {"mount": args.mount})
+    if stand_ins:
+        from hydromount.network import assemble
+        from hydromount.params import load_vehicle
+
+        network = assemble(load_vehicle(args.vehicle), stand_ins["mount"])
+    else:
+        network = lumped_network(args.vehicle, args.mount)
     labelled = labelled_modes(network)
     outputs = {args.out: modal_table(network, labelled)}
     if args.shapes:
@@ -226,6 +233,7 @@ def add_modal(sub) -> None:
         "from the state-space eigenproblem. One row per mode.",
     )
     model_options(p)
+    _linearise_option(p)
     csv_output(p, "CSV: index,mode,fn_hz,zeta_pct,... one row per mode")
     p.add_argument("--shapes", help="also write the complex mode shapes, one row per (mode, DOF), to this CSV")
     p.set_defaults(run=cmd_modal)
