@@ -128,6 +128,7 @@ def test_tracking_by_mac_follows_the_shapes_through_the_crossing():
         table = modal_table(network, labelled)
         assert set(table["mode"]) == PHYSICAL_RUBBER
         _assert_consistent(network, table)
+        assert list(table["mode"]) == list(modal_table(network)["mode"])  # the same as step by step
 
 
 def test_modal_assurance_is_one_for_the_same_shape_and_zero_for_orthogonal_modes():
@@ -226,3 +227,20 @@ def test_a_body_of_four_masses_names_its_modes_by_sign_changes(tmp_path):
             signs = np.sign(mode.shape.real[body])
             expected = {"Vehicle pitch": 1, "Body bending": 2, "Body bending 2": 3}[name]
             assert int(np.sum(signs[1:] != signs[:-1])) == expected, (name, mode.shape.real[body])
+
+
+def test_the_mac_term_decides_which_of_two_like_modes_keeps_a_name():
+    """Two undamped modes both dominated by the rear wheel (as at k_r = 375 N/mm): by energy alone the
+    one with the larger share gets "Rear wheel hop"; with the MAC of the previous step's wheel-hop
+    shape, the one that resembles it does. (The other fits no name: its group's name is taken.)"""
+    import numpy as np
+
+    from hydromount.analysis.mode_labels import ENGINE_UNIT, ModeFeatures, _assign, _Name
+
+    names = [_Name("Engine bounce", ENGINE_UNIT), _Name("Rear wheel hop", "rear_wheel")]
+    like_previous = ModeFeatures({ENGINE_UNIT: 0.45, "rear_wheel": 0.55}, 0, 0.0, True)
+    larger_share = ModeFeatures({ENGINE_UNIT: 0.40, "rear_wheel": 0.60}, 0, 0.0, True)
+    features = [like_previous, larger_share]
+    assert _assign(names, features) == [None, "Rear wheel hop"]
+    mac_with_previous_hop = np.array([[0.0, 0.5 * 1.0], [0.0, 0.5 * 0.0]])  # 0.5 x MAC, per (mode, name)
+    assert _assign(names, features, mac_with_previous_hop) == ["Rear wheel hop", None]
