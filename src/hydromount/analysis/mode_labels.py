@@ -44,7 +44,10 @@ non-proportional damping (that pair) the damped mode's ``dominant_dof`` may lie 
 When a parameter varies, :func:`track_mode_labels` names a sequence of networks so that the names
 follow the shapes: at each step the assignment of step 2 also rewards the mass-weighted modal
 assurance criterion (MAC) of each conservative shape with the shape that carried the name at the
-previous step, which decides the names where two modes are mixed half and half (veering).
+previous step. Since a name is kept only where its group dominates and its pattern matches, that
+term decides only which of two modes dominated by the same group keeps the group's name; through the
+engine / rear-wheel crossing of the paper's vehicle (k_r 300-450 N/mm) the damped re-naming of step
+3 is what keeps the names right, and the tracked names equal the step-by-step ones (tested).
 """
 
 from __future__ import annotations
@@ -379,8 +382,8 @@ def track_mode_labels(networks: Sequence[Network]) -> list[tuple[ModalResult, li
 
     The first network is named like :func:`label_modes`. At each later step the joint assignment
     adds to each (mode, name) score ``0.5 * MAC`` of the mode's conservative shape with the shape
-    that had that name at the previous step, so that where two modes are mixed half and half the
-    name stays with the shape it had. Every network must have the same DOFs.
+    that had that name at the previous step, so that of two modes dominated by the same group the
+    one resembling the previous step's keeps the name. Every network must have the same DOFs.
 
     Parameters
     ----------
