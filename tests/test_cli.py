@@ -444,7 +444,8 @@ def test_bench_prints_ratios_and_deviations_on_a_small_grid(tmp_path, capsys):
 
     out = tmp_path / "bench.csv"
     arguments = ["bench", "--config", str(REPO / "config" / "config.yaml"), "--amplitude-pp-mm", "2"]
-    assert main([*arguments, "--freq-step-hz", "24.5", "--out", str(out)]) == 0
+    sizes = ["--scaling-points", "5", "--scaling-points", "20"]  # the default 50, 200 and 800 cost 1050 points
+    assert main([*arguments, "--freq-step-hz", "24.5", *sizes, "--out", str(out)]) == 0
     printed = capsys.readouterr().out
     assert "ratio_to_reference" in printed and "times faster than the reference per point" in printed
     table = pd.read_csv(out)
@@ -453,4 +454,4 @@ def test_bench_prints_ratios_and_deviations_on_a_small_grid(tmp_path, capsys):
     assert set(grid["model"]) == {"fluid", "approximate", "fluid_fixed"}
     assert len(grid) == 9  # shooting, harmonic balance and the reference for each model
     assert (grid["max_rel_magnitude_difference"] < 5e-3).all()
-    assert set(table.loc[table["benchmark"] == "scaling", "points"]) == {50, 200, 800}
+    assert set(table.loc[table["benchmark"] == "scaling", "points"]) == {5, 20}

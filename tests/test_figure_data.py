@@ -90,6 +90,10 @@ def test_fig4_magnitude_only(built):
 def test_fig7_draws_the_waveforms(built):
     table = _read(built, "fig7_waveforms.csv")
     fig = plots.waveform_figure(table)
+    # the table holds whole repeat cycles (the fluid model's 8 periods); the figure its first periods
+    assert table["phase"].max() >= plots.rig.WAVEFORM_PERIODS_SHOWN - 0.01
+    assert (table.groupby("model")["phase"].max() + 1 / 512 >= table.groupby("model")["repeat_periods"].first()).all()
+    table = plots.rig.shown_waveform_rows(table)
     lines = _data_lines(fig)
     assert {(k["model"], k["quantity"]) for _, k in lines} == {
         ("fluid", "p1"),

@@ -35,6 +35,10 @@ def cmd_concat(args) -> None:
     write_csv(table, args.out)
 
 
+SCALING_POINTS = (50, 200, 800)
+"""Grid sizes of the cost-against-points benchmark (the cost should grow linearly)."""
+
+
 def cmd_bench(args) -> None:
     import pandas as pd
 
@@ -42,6 +46,8 @@ def cmd_bench(args) -> None:
     from hydromount.studies.bench import fig8_benchmark_cases, grid_benchmark, pipeline_benchmark, scaling_benchmark
     from hydromount.yaml_files import read_yaml_mapping
 
+    if any(count < 2 for count in args.scaling_points or ()):  # refused before any work
+        raise UsageError("--scaling-points: each count must be at least 2")
     config = read_yaml_mapping(args.config)
     try:
         mounts, cases, freq_hz, amplitudes = fig8_benchmark_cases(config, args.amplitude_pp_mm, args.freq_step_hz)
@@ -59,7 +65,7 @@ def cmd_bench(args) -> None:
         "per point on the slower of the two models"
     )
     print("cost of the fastest path against the number of points (fluid, 2 mm p-p):")
-    tables["scaling"] = scaling_benchmark(mounts["fluid"])
+    tables["scaling"] = scaling_benchmark(mounts["fluid"], counts=tuple(args.scaling_points or SCALING_POINTS))
     print(tables["scaling"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     if args.pipeline:
         print("whole pipeline (snakemake --forceall, fresh copy):")
@@ -120,12 +126,16 @@ def add_bench(sub) -> None:
         help="time the fast steady-state solvers against the reference (ratios measured in one run)",
         description="Sweep the Fig. 8 grid (fluid and approximate model) with the reference and the fast "
         "solvers and print seconds per point, the ratio to the reference and the largest deviation from it; "
-        "the fast path's cost for 50, 200 and 800 points; and, with --pipeline, the whole pipeline "
+        "the fast path's cost for 50, 200 and 800 points (--scaling-points); and, with --pipeline, the whole pipeline "
         "(snakemake --forceall in a copy of the repository) with the fast and with the reference solvers.",
     )
     p.add_argument("--config", default="config/config.yaml", help="pipeline config (default: %(default)s)")
     p.add_argument("--amplitude-pp-mm", type=float, action="append", help="amplitudes (default: the config's)")
     p.add_argument("--freq-step-hz", type=float, help="frequency step (default: the config's)")
+    p.add_argument(
+        "--scaling-points", type=int, action="append",
+        help="grid sizes of the cost-against-points benchmark (repeat; default: 50, 200 and 800)",
+    )  # fmt: skip
     p.add_argument("--pipeline", action="store_true", help="also time the whole pipeline both ways (slow)")
     p.add_argument("--cores", type=int, default=2, help="cores for the pipeline runs (default: %(default)s)")
     p.add_argument("--out", help="also write every table to this CSV")

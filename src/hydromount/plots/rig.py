@@ -135,10 +135,22 @@ tolerances the replication table holds the paper's "nearly identical" to."""
 WAVEFORM_AXIS = {"kPa": "chamber pressure p [kPa]", "N": "elastic force F [N]"}
 
 
+WAVEFORM_PERIODS_SHOWN = 3
+"""Fig. 7 draws this many steady periods from the start of its table (which holds whole repeat
+cycles, as many as the claims need: :func:`hydromount.studies.nonlinear_mounts.waveform_table`)."""
+
+
+def shown_waveform_rows(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of a waveform table that Fig. 7 draws: the first ``WAVEFORM_PERIODS_SHOWN`` periods."""
+    return table[table["phase"] < WAVEFORM_PERIODS_SHOWN]
+
+
 def waveform_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
-    """Fig. 7: one panel per model, its internal waveforms over one steady period (p1 solid, p2
-    dashed; F1 solid, F2 dashed), with the decoupler-closed intervals shaded; single column."""
+    """Fig. 7: one panel per model, its internal waveforms over the first ``WAVEFORM_PERIODS_SHOWN``
+    steady periods (p1 solid, p2 dashed; F1 solid, F2 dashed), with the decoupler-closed intervals
+    shaded; single column."""
     apply_style()
+    table = shown_waveform_rows(table)
     models = list(dict.fromkeys(table["model"]))
     fig, axes = plt.subplots(
         len(models), 1, figsize=(SINGLE_COLUMN_IN, 1.6 * len(models) + 0.9), squeeze=False, sharex=True

@@ -104,14 +104,18 @@ def steady_waveform(model, freq_hz: float, amplitude_pp_m: float, solver: str = 
 def waveform_table(
     spec, freq_hz: float, amplitude_pp_m: float, label: str, periods: int = 3, solver: str = "shooting"
 ) -> pd.DataFrame:
-    """``periods`` steady periods of the internal waveforms, tidy: model, t_s, phase (time in
-    periods), quantity, unit, value, decoupler (free/upper/lower). Fluid: p1, p2 [kPa];
-    approximate: F1, F2 [N]; both: x [mm], F_T [N]. A steady state that repeats after m periods is
-    tiled (m < periods) or cut (m > periods) to that length. ``solver``: one of WAVEFORM_SOLVERS."""
+    """At least ``periods`` steady periods of the internal waveforms and whole repeat cycles, tidy:
+    model, t_s, phase (time in periods), quantity, unit, value, decoupler (free/upper/lower),
+    repeat_periods (m, the steady state's repeat length). Fluid: p1, p2 [kPa]; approximate: F1, F2
+    [N]; both: x [mm], F_T [N]. A steady state that repeats after m periods is written over the
+    smallest multiple of m that is at least ``periods``: a claim measured over the table then
+    measures whole cycles, never a cut one (Fig. 7 draws its first ``periods``).
+    ``solver``: one of WAVEFORM_SOLVERS."""
     model = rig_model(spec, amplitude_pp_m)
     result = steady_waveform(model, freq_hz, amplitude_pp_m, solver)
-    per_period = len(result.t_s) // result.repeat_periods
-    count = periods * per_period
+    repeat = result.repeat_periods
+    per_period = len(result.t_s) // repeat
+    count = repeat * -(-periods // repeat) * per_period
     tiles = -(-count // len(result.t_s))
     index = np.tile(np.arange(len(result.t_s)), tiles)[:count]
     result = _take(result, index)
@@ -128,6 +132,7 @@ def waveform_table(
                 "unit": unit,
                 "value": values,
                 "decoupler": result.modes,
+                "repeat_periods": repeat,
             }
         )
         for (name, unit), values in series.items()
