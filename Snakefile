@@ -14,14 +14,18 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
-report: "report/workflow.rst"
-
-
 # jsonschema imports rfc3987_syntax when it is installed (jupyter's jsonschema[format-nongpl] brings
 # it), and that compiles 38 grammars on import: 2 s at every Snakemake start (`make all`, each test
 # that runs the pipeline, each SLURM job).
 # The schema uses no IRI format, the only one it checks, so it is kept out of this process.
 sys.modules.setdefault("rfc3987_syntax", None)
+# A study file's `mounts:` (snakemake --configfile my_study.yaml) is the study's whole set of mounts:
+# it replaces config/config.yaml's instead of being merged into it key by key, so a study names only
+# the mounts it has; a mount set to null is absent too (README, "Your own vehicle").
+sys.path.insert(0, f"{workflow.basedir}/src")
+from hydromount.study import study_mounts  # noqa: E402
+
+config["mounts"] = study_mounts(config, workflow.config_settings.configfiles)
 validate(config, "config/config.schema.yaml")
 
 # With --sdm conda the rule's environment provides `python`; otherwise use the interpreter that
@@ -53,6 +57,11 @@ include: "rules/vehicle.smk"
 include: "rules/sweeps.smk"
 # Every printed number, paper vs replication.
 include: "rules/replication.smk"
+
+
+# The report's front page: the paper's, or for a study whose inputs are not the paper's one that names
+# its files (rules/common.smk, PAPER_INPUTS).
+report: "report/workflow.rst" if PAPER_INPUTS else "report/study/workflow.rst"
 
 
 # Each rule that runs a command gets the fields they all share (rules/common.smk, runs_hydromount).

@@ -4,6 +4,7 @@ type: object
 properties:
   vehicle: {type: string, description: vehicle parameter file}
   mounts:
+    description: a study file's mounts replace these as a whole (Snakefile); null is absent
     type: object
     properties:
       rubber: {type: string}
@@ -12,7 +13,7 @@ properties:
       fluid: {type: string}
       approximate: {type: string}
       approximate_flow_law: {type: string}
-    required: [rubber, quasi_linear, direct_inversion, fluid, approximate, approximate_flow_law]
+    # any subset: each study runs when the mounts it needs are given (rules/common.smk, STUDIES)
     additionalProperties: false
   paper_results: {type: string, description: the paper's printed results}
   replication_notes: {type: string, description: our explanations of differences}

@@ -1,16 +1,39 @@
 # What the rules of rules/*.smk share: the config's inputs, the report's layout, and the fields of
 # every rule that runs the hydromount command. Snakemake's linter wants a workflow of several files
 # to keep its functions apart from its rules, so the few functions of one section are here too.
+from pathlib import Path
+
 from snakemake.io import is_flagged
 
+# Read with PyYAML alone (hydromount.study, like hydromount.sweeps.dag below), so that the Snakefile
+# parses with nothing but Snakemake installed.
+sys.path.insert(0, f"{workflow.basedir}/src")
+from hydromount.study import available_studies, check_inputs, direct_inversion_table, is_paper_inputs  # noqa: E402
+
 VEHICLE = config["vehicle"]
-RUBBER = config["mounts"]["rubber"]
-QUASI_LINEAR = config["mounts"]["quasi_linear"]
-DIRECT_INVERSION = config["mounts"]["direct_inversion"]
-FLUID = config["mounts"]["fluid"]
-APPROXIMATE = config["mounts"]["approximate"]
+# The study's mounts (the Snakefile set config["mounts"] to them, hydromount.study.study_mounts):
+# any subset of the six; each study runs only when the mounts it needs are given.
+MOUNTS = config["mounts"]
+RUBBER = MOUNTS.get("rubber")
+QUASI_LINEAR = MOUNTS.get("quasi_linear")
+DIRECT_INVERSION = MOUNTS.get("direct_inversion")
+FLUID = MOUNTS.get("fluid")
+APPROXIMATE = MOUNTS.get("approximate")
 PAPER = config["paper_results"]
 NOTES = config["replication_notes"]
+# Each input file's name: field, by its key (vehicle or a mount key), for the titles and captions of
+# a study that is not the paper's; a missing file or one of the wrong type stops here in one line.
+NAMES = check_inputs(VEHICLE, MOUNTS)
+# The paper's inputs (data/paper_inputs.yaml, by content hash): only then are the results scored
+# against the paper (rule replication) and do the titles and captions quote the paper.
+PAPER_INPUTS = is_paper_inputs(VEHICLE, MOUNTS, f"{workflow.basedir}/data/paper_inputs.yaml")
+# The pipeline writes the direct-inversion table from the fluid model (rule mount_D_dynamic_stiffness)
+# when the direct-inversion file reads results/mount_D_dynamic_stiffness.csv.
+MEASURED_STIFFNESS = "results/mount_D_dynamic_stiffness.csv"
+DIRECT_INVERSION_READS_FLUID = bool(DIRECT_INVERSION) and direct_inversion_table(DIRECT_INVERSION) == (
+    Path(workflow.basedir) / MEASURED_STIFFNESS
+).resolve()
+STUDIES = available_studies(MOUNTS, PAPER_INPUTS, DIRECT_INVERSION_READS_FLUID)
 
 
 # ---- the fields every rule with a command shares ---------------------------------------------------
@@ -53,7 +76,14 @@ PDF_CAPTION = "report/figure_pdf.rst"
 
 def reported(path, caption, category, subcategory, order, item, shows):
     """An output in the report, in its category and subcategory at place ``order``. ``caption`` is
-    relative to the repository (Snakemake reads it relative to the file that defines the rule)."""
+    relative to the repository (Snakemake reads it relative to the file that defines the rule). A
+    study whose inputs are not the paper's gets the caption of the same name in report/study/, which
+    names the study's files instead of quoting the paper, and its labels say "hydraulic mount", not
+    the paper's "mount D"."""
+    if not PAPER_INPUTS:
+        shows = shows.replace("mount D", "hydraulic mount")
+        if Path(workflow.basedir, "report", "study", Path(caption).name).is_file():
+            caption = f"report/study/{Path(caption).name}"
     return report(
         path,
         caption=f"{workflow.basedir}/{caption}",
@@ -86,6 +116,23 @@ def reported_outputs():
     ]
 
 
+def title(paper_title, study_title):
+    """A figure's title: the paper's, or for a study that is not the paper's one naming its files
+    (``study_title`` formatted with NAMES; quotes dropped, the shell commands quote the title)."""
+    text = paper_title if PAPER_INPUTS else study_title.format(**NAMES, **config["fig9"])
+    return text.replace("'", "")
+
+
+def shell_title(paper_title, study_title):
+    """A title for a shell command: quoted, its braces kept from Snakemake's formatting."""
+    return shlex.quote(title(paper_title, study_title)).replace("{", "{{").replace("}", "}}")
+
+
+# The names the study captions (report/study/*.rst) show, as {{ snakemake.config.study_names.<key> }}.
+if not PAPER_INPUTS:
+    config["study_names"] = NAMES
+
+
 def frequency_grid(settings):
     """The 'hydromount' options of a frequency grid (config fig4, fig8)."""
     return "--freq-min-hz {freq_min_hz} --freq-max-hz {freq_max_hz} --freq-step-hz {freq_step_hz}".format(**settings)
@@ -106,20 +153,29 @@ def amplitude_label(amplitude_pp_mm):
 
 FIG8_AMPLITUDES = [amplitude_label(a) for a in config["fig8"]["amplitudes_pp_mm"]]
 DIRECT_INVERSION_AMPLITUDE = amplitude_label(config["direct_inversion_amplitude_pp_mm"])
-RIG_MOUNTS = {
-    "fluid": FLUID,
-    "approximate": APPROXIMATE,
-    "approximate_flow_law": config["mounts"]["approximate_flow_law"],
-}
+RIG_MOUNTS = {model: MOUNTS[model] for model in ("fluid", "approximate", "approximate_flow_law") if model in MOUNTS}
 
 
 # ---- vehicle (rules/vehicle.smk) --------------------------------------------------------------------
 FIG10 = config["fig10"]
 # run_models (optional) runs a subset of fig10.models, e.g. in CI (tests/config_ci.yaml).
 FIG10_MODELS = list(FIG10.get("run_models", FIG10["models"]))
+
+
+def _has_mount(label):
+    """A Fig. 10 label whose model's mount the study gives (an unknown label is kept: the check
+    below names it)."""
+    return label not in FIG10["models"] or FIG10["models"][label]["mount"] in MOUNTS
+
+
+# A study without a model's mount skips that model (and its curves in the figures).
+FIG10_MODELS = [label for label in FIG10_MODELS if _has_mount(label)]
+FIG10_FIGURE_MODELS = [label for label in FIG10["figure_models"] if _has_mount(label)]
+FIG10_OTHER_MODELS = [label for label in FIG10["other_models"] if _has_mount(label)]
 # config/config.schema.yaml checks every key; the one check left here compares keys with one another
 # (a label named in fig10 is one of the models run), which a JSON schema cannot state.
-for _label in [*FIG10_MODELS, FIG10["reference"], *FIG10["figure_models"], *FIG10["other_models"]]:
+_reference = [FIG10["reference"]] if _has_mount(FIG10["reference"]) else []
+for _label in [*FIG10_MODELS, *_reference, *FIG10_FIGURE_MODELS, *FIG10_OTHER_MODELS]:
     if _label not in FIG10["models"] or _label not in FIG10_MODELS:
         raise ValueError(
             f"config fig10: model {_label!r} is not one of fig10.models that are run ({', '.join(FIG10_MODELS)})"
@@ -145,7 +201,6 @@ def fig10_variant(wildcards):
 # Read with PyYAML alone (hydromount.sweeps.dag), so that the Snakefile parses with nothing but
 # Snakemake installed (`snakemake --sdm conda` from a plain Snakemake: the package's numpy and
 # pydantic models are the rules' conda environment's, not this process's).
-sys.path.insert(0, f"{workflow.basedir}/src")
 from hydromount.sweeps.dag import read_sweep_dag  # noqa: E402
 
 SWEEPS = {sweep.name: sweep for sweep in map(read_sweep_dag, config.get("sweeps", []))}

@@ -2,35 +2,37 @@
 # on what differs and why (data/replication_notes.yaml).
 
 
-rule replication:
-    input:
-        paper=PAPER,
-        notes=NOTES,
-        table1=rules.table1_models.output.table,
-        table3=rules.modal_rubber.output.table,
-        table4=rules.modal_quasilinear.output.table,
-        fig4=rules.fig4_accelerance.output.table,
-        fig9=rules.fig9_displacement_spectra.output.table,
-        fig7=rules.fig7_waveforms.output.table,
-        fig8=rules.fig8_dynamic_stiffness.output.table,
-        estimates=rules.quasi_linear_estimates.output.table,
-        fig10=rules.fig10_tables.output.acceleration,
-        fig10_harmonics=rules.fig10_tables.output.harmonics,
-    output:
-        table=reported(
-            "results/replication.csv",
-            "report/replication.rst",
-            PAPER_VS_REPLICATION,
-            "Every printed number",
-            1,
-            "replication",
-            "paper vs replicated values",
-        ),
-    shell:
-        "{params.hydromount} replicate --paper {input.paper} --result table1_models={input.table1}"
-        " --result table3_modes_rubber={input.table3} --result table4_modes_quasilinear={input.table4}"
-        " --result fig4_accelerance={input.fig4} --result fig9_displacement_spectra={input.fig9}"
-        " --result fig7_waveforms={input.fig7} --result fig8_dynamic_stiffness={input.fig8}"
-        " --result quasi_linear_estimates={input.estimates}"
-        " --result fig10_acceleration_spectra={input.fig10} --result fig10_harmonics={input.fig10_harmonics}"
-        " --notes {input.notes} --out {output.table} 2> {log}"
+if STUDIES["replication"]:
+
+    rule replication:
+        input:
+            paper=PAPER,
+            notes=NOTES,
+            table1=rules.table1_models.output.table,
+            table3=rules.modal_rubber.output.table,
+            table4=rules.modal_quasilinear.output.table,
+            fig4=rules.fig4_accelerance.output.table,
+            fig9=rules.fig9_displacement_spectra.output.table,
+            fig7=rules.fig7_waveforms.output.table,
+            fig8=rules.fig8_dynamic_stiffness.output.table,
+            estimates=rules.quasi_linear_estimates.output.table,
+            fig10=rules.fig10_tables.output.acceleration,
+            fig10_harmonics=rules.fig10_tables.output.harmonics,
+        output:
+            table=reported(
+                "results/replication.csv",
+                "report/replication.rst",
+                PAPER_VS_REPLICATION,
+                "Every printed number",
+                1,
+                "replication",
+                "paper vs replicated values",
+            ),
+        shell:
+            "{params.hydromount} replicate --paper {input.paper} --result table1_models={input.table1}"
+            " --result table3_modes_rubber={input.table3} --result table4_modes_quasilinear={input.table4}"
+            " --result fig4_accelerance={input.fig4} --result fig9_displacement_spectra={input.fig9}"
+            " --result fig7_waveforms={input.fig7} --result fig8_dynamic_stiffness={input.fig8}"
+            " --result quasi_linear_estimates={input.estimates}"
+            " --result fig10_acceleration_spectra={input.fig10} --result fig10_harmonics={input.fig10_harmonics}"
+            " --notes {input.notes} --out {output.table} 2> {log}"

@@ -19,7 +19,7 @@ def test_dry_run_schedules_every_rule(tmp_path):
     defined = {
         m[1]
         for source in [repo / "Snakefile", *sorted((repo / "rules").glob("*.smk"))]
-        for m in re.finditer(r"^(?:rule|checkpoint)\s+(\w+)\s*:", source.read_text(), re.MULTILINE)
+        for m in re.finditer(r"^\s*(?:rule|checkpoint)\s+(\w+)\s*:", source.read_text(), re.MULTILINE)
     }
     assert "all" in defined and TARGET_ONLY <= defined
     assert set(scheduled) == defined - TARGET_ONLY

@@ -23,8 +23,8 @@ def table1_models(paper_rows: list[dict], vehicle_file: Path | str, mount_files:
     """One row per model type of Table 1.
 
     ``paper_rows`` are the printed rows (``data/paper_results.yaml``); ``mount_files`` maps a
-    mount kind (``rubber``, ``quasi_linear``, ...) to its parameter file. A kind without a file,
-    or whose model is not implemented yet, is reported as "not yet built" rather than guessed.
+    mount kind (``rubber``, ``quasi_linear``, ...) to its parameter file. A kind without a file (a
+    study that does not give that mount) is reported as "no mount given", with no DOF count.
     """
     rows = []
     for paper in paper_rows:
@@ -48,6 +48,6 @@ def table1_models(paper_rows: list[dict], vehicle_file: Path | str, mount_files:
                 status="built",
             )
         else:
-            row.update(dof=pd.NA, vehicle_dof=pd.NA, mount_dof=pd.NA, status="not yet built")
+            row.update(dof=pd.NA, vehicle_dof=pd.NA, mount_dof=pd.NA, status="no mount given")
         rows.append(row)
     return pd.DataFrame(rows)
