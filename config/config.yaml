@@ -1,4 +1,5 @@
-# Inputs of the pipeline. Point these at your own files to rerun every study on your vehicle/mount.
+# Inputs of the pipeline: the paper's (data/paper_inputs.yaml). For your own vehicle and mounts write a
+# study file and run snakemake --configfile it (config/study_suv.yaml; README, "Your own vehicle").
 vehicle: params/vehicle_half.yaml
 mounts:
   rubber: params/mount_rubber.yaml

@@ -117,4 +117,6 @@ if FIG10_MODELS and FIG10_FIGURE_MODELS and FIG10_OTHER_MODELS:
             " --out {output.others_png}"
             " --then plot-transmitted-force --time {input.force_time} --spectra {input.force_spectra}"
             " --models {params.force_models} --force-freq-hz {params.force_freq_hz}"
-            " --title 'Transmitted force F_T (Eq. 15)' --out {output.force_pdf} --out {output.force_png} 2> {log}"
+            " --title "
+            + shell_title("Transmitted force F_T (Eq. 15)", "Transmitted force F_T (Eq. 15): {vehicle}")
+            + " --out {output.force_pdf} --out {output.force_png} 2> {log}"
