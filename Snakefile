@@ -19,9 +19,10 @@ configfile: "config/config.yaml"
 # that runs the pipeline, each SLURM job).
 # The schema uses no IRI format, the only one it checks, so it is kept out of this process.
 sys.modules.setdefault("rfc3987_syntax", None)
-# A study file's `mounts:` (snakemake --configfile my_study.yaml) is the study's whole set of mounts:
-# it replaces config/config.yaml's instead of being merged into it key by key, so a study names only
-# the mounts it has; a mount set to null is absent too (README, "Your own vehicle").
+# A study file's `mounts:` (snakemake --configfile my_study.yaml) that names a file is the study's
+# whole set of mounts: it replaces config/config.yaml's instead of being merged into it key by key, so
+# a study names only the mounts it has; one that only sets mounts to null removes those
+# (hydromount.study.study_mounts; README, "Your own vehicle").
 sys.path.insert(0, f"{workflow.basedir}/src")
 from hydromount.study import study_mounts  # noqa: E402
 

@@ -4,7 +4,7 @@ type: object
 properties:
   vehicle: {type: string, description: vehicle parameter file}
   mounts:
-    description: a study file's mounts replace these as a whole (Snakefile); null is absent
+    description: a study file's mounts that name a file replace these as a whole, its nulls remove one (Snakefile)
     type: object
     properties:
       rubber: {type: string}

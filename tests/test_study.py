@@ -58,6 +58,13 @@ def test_a_study_file_mounts_replace_the_default_ones(tmp_path):
     assert study_mounts(DEFAULT, [own]) == {"rubber": "a.yaml"}
     assert study_mounts(DEFAULT, [other]) == DEFAULT["mounts"]  # no mounts: key, the default's
     assert study_mounts(DEFAULT, [own, other]) == {"rubber": "a.yaml"}
+    # a mounts: that only sets mounts to null removes those from the default's
+    removal = tmp_path / "removal.yaml"
+    removal.write_text("mounts: {fluid: null, approximate_flow_law: null}\n")
+    assert study_mounts(DEFAULT, [removal]) == {
+        role: path for role, path in DEFAULT["mounts"].items() if role not in {"fluid", "approximate_flow_law"}
+    }
+    assert study_mounts(DEFAULT, [own, removal]) == {"rubber": "a.yaml"}
     assert study_mounts(DEFAULT | {"mounts": DEFAULT["mounts"] | {"fluid": None}}, []) == {
         role: path for role, path in DEFAULT["mounts"].items() if role != "fluid"
     }
@@ -103,10 +110,7 @@ def test_the_default_dag_has_every_study_and_the_replication():
 @pytest.mark.slow
 def test_the_paper_files_with_a_mount_left_out_are_not_scored(tmp_path):
     config = tmp_path / "subset.yaml"
-    mounts = {
-        role: path for role, path in DEFAULT["mounts"].items() if role not in {"approximate", "approximate_flow_law"}
-    }
-    config.write_text(yaml.safe_dump({"mounts": mounts, "sweeps": []}))
+    config.write_text("mounts: {approximate: null, approximate_flow_law: null}\nsweeps: []\n")
     counts = rule_counts("--configfile", str(config))
     assert "replication" not in counts and "rubber_damping_inference" not in counts
     assert "fig7_waveforms" not in counts and counts["fig8_sweep"] == 1

@@ -53,17 +53,22 @@ def _read(path: Path | str, where: str) -> dict:
 
 
 def study_mounts(config: dict, configfiles: Iterable[Path | str]) -> dict[str, str]:
-    """The mounts of the study: ``config["mounts"]`` with a study file's ``mounts:`` taking the
-    place of the default one's as a whole (the last ``--configfile`` that has a ``mounts:`` key;
-    Snakemake itself merges it key by key, which could not drop a mount), and a mount set to null
-    absent. Every other key of a study file overrides the default's as Snakemake merges it."""
+    """The mounts of the study: ``config["mounts"]``, where a study file's ``mounts:`` that names a
+    file takes the place of the mounts before it as a whole (Snakemake itself merges it key by key,
+    which could not drop a mount), and one that only sets mounts to null removes those. A mount set
+    to null is absent. Every other key of a study file overrides the default's as Snakemake merges
+    it. ``configfiles`` are the ``--configfile`` files, in order."""
     mounts = dict(config.get("mounts") or {})
     for configfile in configfiles:
         study = _read(configfile, "--configfile")
         if "mounts" in study:
-            if study["mounts"] is not None and not isinstance(study["mounts"], dict):
+            given = study["mounts"] or {}
+            if not isinstance(given, dict):
                 raise StudyError(f"{configfile}: mounts: must be a mapping of mount keys to files")
-            mounts = dict(study["mounts"] or {})
+            if any(path is not None for path in given.values()):
+                mounts = dict(given)
+            else:
+                mounts = {role: path for role, path in mounts.items() if role not in given}
     return {role: path for role, path in mounts.items() if path is not None}
 
 
