@@ -1,6 +1,6 @@
 """The package's parts import only downward, and never in a circle (issue "Physics core"):
 
-    errors, units, yaml files, io -> params, paper -> network -> mounts -> model -> analysis -> studies
+    errors, units, yaml files, io -> params, paper, study -> network -> mounts -> model -> analysis -> studies
     -> plots, replication -> sweeps -> cli
 
 Every import counts, at the top of a module or inside a function (a lazy import upward is still a
@@ -20,7 +20,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "hydromount"
 
 LAYERS = (
     {"errors", "units", "yaml_files", "io", "io_tables", "progress"},
-    {"params", "paper"},
+    {"params", "paper", "study"},
     {"network"},
     {"mounts"},
     {"model"},
