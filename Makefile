@@ -7,10 +7,17 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 
-.PHONY: all test test-fast test-slurm browser install lint lock clean bench bench-sweep docs
+.PHONY: all study test test-fast test-slurm browser install lint lock clean bench bench-sweep docs
 
 all: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/report.html --report-after-run
+
+# Your own vehicle and mounts (README, "Your own vehicle"): the pipeline on a study file, only the
+# studies its mounts allow, scored against the paper only on the paper's inputs. Into the same
+# results/ and figures/ as `make all`: `make clean` between the two.
+STUDY ?= config/study_suv.yaml
+study: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --configfile $(STUDY) --report results/report.html --report-after-run
 
 # Every test but the SLURM ones; prints the ten slowest.
 test: $(STAMP)
