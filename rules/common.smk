@@ -8,7 +8,13 @@ from snakemake.io import is_flagged
 # Read with PyYAML alone (hydromount.study, like hydromount.sweeps.dag below), so that the Snakefile
 # parses with nothing but Snakemake installed.
 sys.path.insert(0, f"{workflow.basedir}/src")
-from hydromount.study import available_studies, check_inputs, direct_inversion_table, is_paper_inputs  # noqa: E402
+from hydromount.study import (  # noqa: E402
+    available_studies,
+    check_inputs,
+    direct_inversion_reads_pipeline,
+    direct_inversion_table,
+    is_paper_inputs,
+)
 
 VEHICLE = config["vehicle"]
 # The study's mounts (the Snakefile set config["mounts"] to them, hydromount.study.study_mounts):
@@ -30,9 +36,9 @@ PAPER_INPUTS = is_paper_inputs(VEHICLE, MOUNTS, f"{workflow.basedir}/data/paper_
 # The pipeline writes the direct-inversion table from the fluid model (rule mount_D_dynamic_stiffness)
 # when the direct-inversion file reads results/mount_D_dynamic_stiffness.csv.
 MEASURED_STIFFNESS = "results/mount_D_dynamic_stiffness.csv"
-DIRECT_INVERSION_READS_FLUID = bool(DIRECT_INVERSION) and direct_inversion_table(DIRECT_INVERSION) == (
-    Path(workflow.basedir) / MEASURED_STIFFNESS
-).resolve()
+DIRECT_INVERSION_READS_FLUID = bool(DIRECT_INVERSION) and direct_inversion_reads_pipeline(
+    DIRECT_INVERSION, Path(workflow.basedir) / MEASURED_STIFFNESS
+)
 STUDIES = available_studies(MOUNTS, PAPER_INPUTS, DIRECT_INVERSION_READS_FLUID)
 
 

@@ -143,3 +143,22 @@ def test_a_bad_mount_file_stops_before_any_job(tmp_path):
     assert run.returncode != 0
     assert "mounts.quasi_linear: params/suv_mount_rubber.yaml is a 'rubber' mount, not 'quasi_linear'" in message
     assert "Traceback" not in message
+
+
+@pytest.mark.slow
+def test_a_direct_inversion_of_an_own_table_needs_no_fluid_mount(tmp_path):
+    table = tmp_path / "measured.csv"
+    own = tmp_path / "own_direct_inversion.yaml"
+    header = yaml.safe_load((REPO / DEFAULT["mounts"]["direct_inversion"]).read_text())
+    own.write_text(yaml.safe_dump(header | {"table": str(table)}))
+    config = tmp_path / "own.yaml"
+    config.write_text(yaml.safe_dump({"mounts": {"direct_inversion": str(own)}, "sweeps": []}))
+    with pytest.raises(StudyError, match=r"^config mounts\.direct_inversion: .* reads table .*measured\.csv, which"):
+        study.direct_inversion_reads_pipeline(str(own), REPO / "results" / "mount_D_dynamic_stiffness.csv")
+    run = snakemake(REPO, "--dry-run", "--quiet", "--configfile", str(config))
+    assert run.returncode != 0 and "measured.csv, which does not exist" in run.stdout + run.stderr
+    table.write_text("freq_hz\n")
+    jobs = dry_run_jobs(REPO, "--configfile", str(config))
+    assert {job["rule"] for job in jobs} == {"fig4_accelerance", "fig4_figure", "all"}
+    (fig4,) = [job for job in jobs if job["rule"] == "fig4_accelerance"]
+    assert str(table) in fig4["input"] and "--mount direct_inversion=" in fig4["shell"]

@@ -94,6 +94,17 @@ def direct_inversion_table(path: str) -> Path | None:
     return (Path(path).parent / table).resolve() if table else None
 
 
+def direct_inversion_reads_pipeline(path: str, pipeline_table: Path | str, where: str = "config") -> bool:
+    """Whether a direct-inversion file reads the table the pipeline writes from the fluid mount
+    (``pipeline_table``); if it reads its own table, that table must exist (one-line error)."""
+    table = direct_inversion_table(path)
+    if table == Path(pipeline_table).resolve():
+        return True
+    if table is None or not table.is_file():
+        raise StudyError(f"{where} mounts.direct_inversion: {path} reads table {table}, which does not exist")
+    return False
+
+
 def sha256(path: Path | str) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
