@@ -87,3 +87,25 @@ def test_multipliers_do_not_move_with_the_integration_tolerance(amplitude_pp_m):
         assert abs(largest["finite_differences", 1e-10] - largest["variational", 1e-10]) < abs(
             largest["finite_differences", 1e-8] - largest["variational", 1e-10]
         ), largest
+
+
+@pytest.mark.slow
+def test_a_sweep_stays_on_the_free_plate_orbit_the_reference_finds():
+    """The design sweep's point with a 0.3 mm gap and R_i1 = 2.5e11 at 0.2 mm p-p: the plate never
+    reaches a stop from rest. The former Newton (finite differences, no predictor) failed at 6 Hz,
+    waited from the 4 Hz orbit and drifted along the free plate's neutral direction onto an orbit that
+    strikes the stops (loss angle up to 130 deg); now every point of the sweep keeps the plate free and
+    10 Hz gives the reference's K* from rest (paper_notes.md, A20)."""
+    from hydromount.analysis.rig import run_rig
+    from hydromount.studies.nonlinear_mounts import stiffness_sweep
+
+    spec = load_mount("params/mount_D_fluid.yaml").model_copy(
+        update={"decoupler_gap": 0.3e-3, "track_turbulent_resistance": 2.5e11}
+    )
+    table = stiffness_sweep(spec, np.array([2.0, 4.0, 6.0, 8.0, 10.0, 15.0]), [0.2e-3], "gap_0.3mm", "shooting")
+    assert (table["steady_state_method"] == "shooting").all()
+    assert (table["decoupler_open_fraction"] == 1.0).all()
+    reference = run_rig(rig_model(spec, 0.2e-3), 10.0, 0.2e-3).dynamic_stiffness
+    found = table.loc[table["freq_hz"] == 10.0]
+    stiffness = complex(found["re_N_per_m"].iloc[0], found["im_N_per_m"].iloc[0])
+    assert abs(stiffness / reference - 1) < 1e-6
