@@ -266,7 +266,11 @@ def test_rig_commands_write_tidy_tables_and_refuse_linear_mounts(tmp_path, capsy
         == 0
     )
     table = pd.read_csv(waveform)
-    assert {"p1", "p2", "x", "F_T"} <= set(table["quantity"]) and table["phase"].max() < 3.0
+    assert {"p1", "p2", "x", "F_T"} <= set(table["quantity"])
+    # at least three periods, and whole repeat cycles: the smallest multiple of the repeat length
+    repeat = int(table["repeat_periods"].iloc[0])
+    written = repeat * -(-3 // repeat)
+    assert written - 1 < table["phase"].max() < written
     out = tmp_path / "w2.csv"
     assert (
         main(["waveform", "--mount", str(RUBBER_FILE), "--freq-hz", "5", "--amplitude-pp-mm", "1", "--out", str(out)])
