@@ -23,7 +23,7 @@ study: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest -n 2 --dist loadgroup --durations=10
 
-# The edit-test loop (under a minute on two cores): the unit and property tests and a dry run of the
+# The edit-test loop (about two minutes on two cores): the unit and property tests and a dry run of the
 # whole pipeline (tests/test_workflow_dry_run.py), without the tests marked slow or pipeline.
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -n 2 --dist loadgroup -m "not slow and not pipeline and not slurm"
