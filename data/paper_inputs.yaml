@@ -8,6 +8,6 @@ mounts:
   approximate: {file: params/mount_D_approximate.yaml, sha256: 72cd87de35ab1623d35076eb27b5c8a7abd71c09cbfa3a7ceccfb5c710e21213}
   approximate_flow_law: {file: params/mount_D_approximate_flow_law.yaml, sha256: 962e6b59f54d60bfa7132680f305aa7fab1ce611d2316182fefc0534ea68e40c}
   direct_inversion: {file: params/mount_D_direct_inversion.yaml, sha256: 04ca3fee07e844ea350c4bdc80c54dab7c865e97e7d7d3a91294ce749e266d17}
-  fluid: {file: params/mount_D_fluid.yaml, sha256: afcc9d5b4a7ae3535fcb9d6af085fd26e8b7a1e5141bdc1d481a3a137b2deff0}
+  fluid: {file: params/mount_D_fluid.yaml, sha256: e8e17549245874f45d5fcd834282d35b01969dbed6bdca80b35f0ddff90297f1}
   quasi_linear: {file: params/mount_quasilinear_D.yaml, sha256: 80121c0fba1bea01a68120c8bc329d3be32e93af8096627b2db77758ebbcd00d}
   rubber: {file: params/mount_rubber.yaml, sha256: 4ed733625e4764568715acbe52097651799b4c18da90165eeb3498c85112b91a}

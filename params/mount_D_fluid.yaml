@@ -1,25 +1,31 @@
-# Hydraulic mount D, non-linear fluid model (Eqs. 1-6, Fig. 5). The paper gives none of these
-# numbers (they are in its refs. [5, 6]). The fixed ones are physical estimates; the five marked
-# "calibrated" were set by tools/calibrate_fluid_mount.py so that the quasi-linear estimate from
-# this model's virtual measurement at X = 2 mm p-p gives back the paper's mount D (k_r = 379 N/mm,
-# b_r = 142 N-s/m, k_1 = 344 N/mm, b_ie = 2300 N-s/m, m_ie = 37.6 kg). paper_notes.md, A11.
+# Hydraulic mount D, non-linear fluid model (Eqs. 1-6, Fig. 5), with a top chamber that cannot pull
+# below its vapour pressure: 0.01 cm^3 of free gas (paper_notes.md, A24). The paper gives none of
+# these numbers (they are in its refs. [5, 6]). The fixed ones are physical estimates; the five marked
+# "calibrated" were set by `python tools/calibrate_fluid_mount.py 6 params/mount_D_fluid.yaml` so that
+# the quasi-linear estimate from this model's virtual measurement at X = 2 mm p-p gives back the
+# paper's mount D (k_r = 379 N/mm, b_r = 142 N-s/m, k_1 = 344 N/mm, b_ie = 2300 N-s/m, m_ie = 37.6 kg).
+# paper_notes.md, A11, A24. The same mount without the gas (its top chamber unbounded below, the
+# pipeline's mount D until issue 14): params/mount_D_fluid_unbounded.yaml.
 type: fluid
 name: Hydraulic mount D, fluid model
-source: built for this replication, paper_notes.md A11
+source: built for this replication, paper_notes.md A11, A24
 decoupler: free
-k_r: 375.7 N/mm                                   # calibrated (start: 379 N/mm)
-b_r: 191.6 N-s/m                                  # calibrated (start: 142 N-s/m)
+k_r: 378.9 N/mm                                   # calibrated (start: mount_D_fluid_unbounded.yaml's)
+b_r: 186.1 N-s/m                                  # calibrated (start: mount_D_fluid_unbounded.yaml's)
 m_r: 0.3 kg                                       # rubber mass; F_T of Eq. (6) excludes it
 piston_area: 30 cm^2                              # A_r, effective piston area
-top_compliance: 1.316e-11 m^5/N                   # C_1, calibrated (start: A_r^2 / 344 N/mm)
+top_compliance: 8.988e-12 m^5/N                   # C_1, calibrated (start: A_r^2 / 344 N/mm)
 vacuum_pressure: -60 kPa                          # p_v: below it the top chamber softens
 vacuum_compliance_ratio: 4
 bottom_compliance: 9.0e-10 m^5/N                  # C_2 = A_r^2 / k_2, k_2 = 10 N/mm (C_2 >> C_1)
-track_inertance: 4.46e6 kg/m^4                    # I_i, calibrated (start: 37.6 kg / A_r^2); 6 mm x 0.12 m
+track_inertance: 4.606e6 kg/m^4                   # I_i, calibrated (start: 37.6 kg / A_r^2); 6 mm x 0.124 m
 track_resistance: 3.3e7 Pa*s/m^3                  # R_i0: laminar (6 mm x 0.12 m, 4 mPa s) with unsteady friction
-track_turbulent_resistance: 1.013e12 Pa*s^2/m^6   # R_i1, calibrated; a loss coefficient K = 1.5
+track_turbulent_resistance: 1.206e12 Pa*s^2/m^6   # R_i1, calibrated; a loss coefficient K = 1.8
 decoupler_inertance: 1575 kg/m^4                  # I_d = rho h / A_d, 3 mm plate clearance column
 decoupler_resistance: 5.56e6 Pa*s/m^3             # R_d0: b_de = A_r^2 R_d0 = 50 N-s/m << b_ie
 decoupler_turbulent_resistance: 1.3e8 Pa*s^2/m^6  # R_d1 = rho K / (2 A_d^2), K = 1
 decoupler_area: 20 cm^2                           # A_d
 decoupler_gap: 0.5 mm                             # l_g; l_ge = l_g A_d / A_r = 0.33 mm
+free_gas_volume: 0.01 cm^3                        # free gas in the top chamber at gauge 0 (a 2.7 mm bubble): cavitation bound
+vapour_pressure: 2.3 kPa                          # absolute; the glycol-water fluid at 20 C
+ambient_pressure: 101.325 kPa                     # absolute; the gauge pressures' zero

@@ -11,7 +11,7 @@ sampling: grid
 parameters:
   # Mount D's own gap is 0.5 mm; at 0.2 mm p-p the plate stays free for gaps above ~0.15 mm.
   mount.decoupler_gap: {start: 0.1 mm, stop: 0.5 mm, num: 5}
-  # Mount D's own R_i1 is 1.013e12 Pa s^2/m^6.
+  # Mount D's own R_i1 is 1.206e12 Pa s^2/m^6 (params/mount_D_fluid.yaml).
   mount.track_turbulent_resistance: {start: 0.25e12 Pa*s^2/m^6, stop: 4.0e12 Pa*s^2/m^6, num: 4, spacing: log}
 chunk_size: 10
 outputs:

@@ -3,7 +3,7 @@
 The law (:mod:`hydromount.mounts.top_chamber`): a little free gas in the top chamber, isothermal,
 in bubbles that also hold the fluid's vapour, adds the compliance V_g P / (p_1 + P)^2 (P the ambient
 less the vapour pressure). Checked here, on mount D recalibrated with 0.01 cm^3 of gas
-(params/mount_D_fluid_cavitating.yaml): the law's integrals against its compliance, that the
+(params/mount_D_fluid.yaml, the pipeline's mount D): the law's integrals against its compliance, that the
 recalibration gives back mount D, the bound on the rig by two independent methods at the grid's
 hardest points (and that without the gas the same points fall below absolute vacuum, so the bound
 is the gas's doing), both decouplers over the whole Fig. 8 grid, and that the pipeline's tables
@@ -25,7 +25,7 @@ from hydromount.studies.nonlinear_mounts import estimate_table, stiffness_sweep
 from hydromount.studies.responses import frequency_grid
 from hydromount.yaml_files import read_yaml_mapping
 
-FLUID = PARAMS / "mount_D_fluid_cavitating.yaml"
+FLUID = PARAMS / "mount_D_fluid.yaml"  # the pipeline's mount D, with the free gas
 APPROXIMATE = PARAMS / "mount_D_approximate.yaml"  # its fluid model replaced by FLUID below
 # At 3 mm p-p just below the track's physical resonance the top chamber's pressure swings furthest:
 # without the gas it reaches -194 kPa gauge there (free decoupler; the lowest of the Fig. 8 grid).

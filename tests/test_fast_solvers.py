@@ -22,7 +22,7 @@ from hydromount.studies.vehicle_spectra import MountVariant, build_vehicle
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
 APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
 FLOW_LAW_FILE = PARAMS / "mount_D_approximate_flow_law.yaml"
-CAVITATING_FILE = PARAMS / "mount_D_fluid_cavitating.yaml"  # with free gas: the cavitation bound (A24)
+UNBOUNDED_FILE = PARAMS / "mount_D_fluid_unbounded.yaml"  # mount D without the free gas: no cavitation bound (A24)
 
 
 def _model(mount_file, amplitude_pp_m=2e-3, **update):
@@ -93,15 +93,15 @@ def _approximate_equations(p, y, mode, x, v):
     return np.array(rates), force, push, (after, 0.5 * p.m_ie * p.m_de / total * v_de**2)
 
 
-@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, FLOW_LAW_FILE, "fixed", CAVITATING_FILE, "gas"])
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, FLOW_LAW_FILE, "fixed", UNBOUNDED_FILE, "no_gas"])
 @pytest.mark.parametrize("mode", [FREE, UPPER, LOWER])
 def test_the_law_kernels_state_the_paper_s_equations(mount_file, mode):
     """Each mount's law is written once (its compiled kernels, which the reference, the compiled
     integrator, shooting, the balance and the vehicle all call); here it is held to the paper's
     equations written out independently in this test, at random states in every mode: the right-hand
     side, F_T, the contact force and the impact map (catches a transcription error in the one law)."""
-    if mount_file in ("fixed", "gas"):  # the fixed decoupler; the approximate model of a cavitating fluid
-        model = _model(FLUID_FILE, decoupler="fixed") if mount_file == "fixed" else _approximate_of(CAVITATING_FILE)
+    if mount_file in ("fixed", "no_gas"):  # the fixed decoupler; the approximate model of the unbounded fluid
+        model = _model(FLUID_FILE, decoupler="fixed") if mount_file == "fixed" else _approximate_of(UNBOUNDED_FILE)
     else:
         model = _model(mount_file)
     rng = np.random.default_rng(7)

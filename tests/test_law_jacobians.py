@@ -27,8 +27,8 @@ def _jacobian(law, p, y, mode, x, v, jac):
 
 
 def _models():
-    fluid = load_mount("params/mount_D_fluid.yaml")
-    gassy = load_mount("params/mount_D_fluid_cavitating.yaml")
+    fluid = load_mount("params/mount_D_fluid.yaml")  # with the free gas (A24)
+    unbounded = load_mount("params/mount_D_fluid_unbounded.yaml")  # without it
     approximate = load_mount("params/mount_D_approximate.yaml")
     flow_law = load_mount("params/mount_D_approximate_flow_law.yaml")
     bushing = load_mount("params/bushing_example.yaml")
@@ -42,7 +42,7 @@ def _models():
     )
     return {
         "fluid": fluid,
-        "fluid_gas": gassy,
+        "fluid_unbounded": unbounded,
         "fluid_far": far,
         "approximate": approximate,
         "approximate_flow_law": flow_law,

@@ -14,7 +14,7 @@ from hydromount.params import FluidMountSpec, load_mount
 
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
 APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
-CAVITATING_FILE = PARAMS / "mount_D_fluid_cavitating.yaml"
+UNBOUNDED_FILE = PARAMS / "mount_D_fluid_unbounded.yaml"  # without the free gas (A24)
 
 
 @pytest.fixture(scope="module")
@@ -107,7 +107,7 @@ def test_dynamic_stiffness_is_converged(fluid, which):
         assert abs(default - tight) / abs(tight) < 1e-3
 
 
-@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, CAVITATING_FILE, "gas"])
+@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, UNBOUNDED_FILE, "no_gas"])
 @pytest.mark.parametrize("vacuum_stage", [True, False])
 def test_stored_energy_in_closed_form_is_the_quadrature(mount_file, vacuum_stage):
     """The top chamber's energy (the dilogarithm closed form of the stages, the logarithm of the free
@@ -118,9 +118,9 @@ def test_stored_energy_in_closed_form_is_the_quadrature(mount_file, vacuum_stage
 
     from hydromount.mounts.rig_models import rig_model
 
-    if mount_file == "gas":  # the approximate model of the cavitating fluid model
+    if mount_file == "no_gas":  # the approximate model of the unbounded fluid model
         spec = load_mount(APPROXIMATE_FILE)
-        spec = spec.model_copy(update={"fluid": load_mount(CAVITATING_FILE)})
+        spec = spec.model_copy(update={"fluid": load_mount(UNBOUNDED_FILE)})
     else:
         spec = load_mount(mount_file)
     if not vacuum_stage:
