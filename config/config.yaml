@@ -43,7 +43,8 @@ fig9:
   window: end_taper
 # Fig. 10: the vehicle with each mount under Fig. 9's force and record, from rest. `models` maps a
 # label to a mount of `mounts` and the changes to make to it (decoupler; a non-linearity switched
-# off: vacuum_stage, turbulent_track); the last three locate the super-harmonics' sources (A19).
+# off: vacuum_stage, turbulent_track, cavitation: the top chamber's free gas); the last five locate the
+# super-harmonics' sources (A19).
 fig10:
   reference: quasi_linear
   figure_models: [quasi_linear, fluid_fixed]
@@ -56,7 +57,9 @@ fig10:
     approximate: {mount: approximate}
     fluid_fixed_no_vacuum_stage: {mount: fluid, decoupler: fixed, vacuum_stage: false}
     fluid_fixed_laminar_track: {mount: fluid, decoupler: fixed, turbulent_track: false}
-    fluid_fixed_linear_laws: {mount: fluid, decoupler: fixed, vacuum_stage: false, turbulent_track: false}
+    fluid_fixed_no_cavitation: {mount: fluid, decoupler: fixed, cavitation: false}
+    fluid_fixed_turbulent_track_only: {mount: fluid, decoupler: fixed, vacuum_stage: false, cavitation: false}
+    fluid_fixed_linear_laws: {mount: fluid, decoupler: fixed, vacuum_stage: false, turbulent_track: false, cavitation: false}
 # Design sweeps (issue 7): each file defines its parameters, points, outputs and chunk size. The
 # points are cut into chunks (one job each, rule sweep_chunk), run locally (profiles/default) or on
 # SLURM (profiles/slurm), and gathered into results/sweeps/<name>/table.csv.

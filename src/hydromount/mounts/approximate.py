@@ -58,6 +58,7 @@ from hydromount.mounts.top_chamber import (
     TopChamber,
     chamber_compliance,
     chamber_compliance_with_slope,
+    gas_partial_pressure,
 )
 from hydromount.params import FluidMountSpec
 
@@ -424,6 +425,14 @@ class ApproximateMountModel(ClearanceModel):
         columns = np.ascontiguousarray(np.asarray(states, dtype=float).T)
         forces = np.stack([states[:, F1], bottom_force(self.parameters, columns)], axis=1)
         return forces / self.p.piston_area + self.p.ambient_pressure
+
+    def gas_volumes(self, states: np.ndarray) -> np.ndarray | None:
+        """The top chamber's free-gas volume [m^3] at each sample: its stroke V_g / A_r by Boyle in F_1,
+        times A_r (None without A_r)."""
+        if not np.isfinite(self.p.piston_area):
+            return None
+        partial = gas_partial_pressure(np.asarray(states, dtype=float)[:, F1], self.p.f1_gas_offset)
+        return self.p.gas_stroke * self.p.f1_gas_offset / partial * self.p.piston_area
 
     def chamber_signals(self, states: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         """The chambers' waveforms a figure shows (Fig. 7b), {(quantity, unit): values}: the elastic

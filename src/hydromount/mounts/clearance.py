@@ -98,6 +98,21 @@ class ClearanceModel(ABC):
         return None
 
 
+    def gas_volumes(self, states: np.ndarray) -> np.ndarray | None:
+        """The top chamber's free-gas volume [m^3] at each of ``states`` (samples, n_states); None for a
+        model without free gas in its law."""
+        return None
+
+
+def largest_gas_volume(model, states: np.ndarray) -> float:
+    """The largest free-gas volume [m^3] of ``model``'s top chamber over ``states`` (samples, n_states)
+    (NaN without a gas law or samples; 0 for a chamber without gas)."""
+    volumes = model.gas_volumes(np.atleast_2d(np.asarray(states, dtype=float)))
+    if volumes is None or volumes.size == 0:
+        return float("nan")
+    return float(volumes.max())
+
+
 def lowest_absolute_pressure(model, states: np.ndarray) -> float:
     """The lowest absolute pressure [Pa] of any chamber of ``model`` over ``states`` (samples,
     n_states) (NaN without chamber pressures or samples)."""

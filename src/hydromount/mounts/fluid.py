@@ -325,6 +325,10 @@ class FluidMountModel(ClearanceModel):
         """p_1 and p_2 absolute [Pa], (samples, 2)."""
         return states[:, [P1, P2]] + self.spec.ambient_pressure
 
+    def gas_volumes(self, states: np.ndarray) -> np.ndarray:
+        """The top chamber's free-gas volume [m^3] by Boyle at each sample (A24)."""
+        return self.chamber.gas_volume(states[:, P1])
+
     def chamber_signals(self, states: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         """The chambers' waveforms a figure shows (Fig. 7a), {(quantity, unit): values}: p_1, p_2 [kPa]
         from states (samples, 7)."""

@@ -172,3 +172,9 @@ class TopChamber:
     def energy(self, value):
         """The integral of s c(s) from 0 to ``value``."""
         return chamber_energy(value, *self._law)
+
+    def gas_volume(self, value):
+        """The free gas's volume at ``value`` by Boyle, gas offset / (s + offset) (the units of ``gas``;
+        0 without gas): the cavity the chamber holds there (A24; the law has no chamber volume, so
+        nothing caps it)."""
+        return self.gas * self.offset / gas_partial_pressure(np.asarray(value, dtype=float), self.offset)

@@ -20,7 +20,7 @@ from hydromount.analysis.transient import HarmonicForce
 from hydromount.analysis.vehicle_time import VehicleTimeResponse, time_response
 from hydromount.errors import ParameterError, ParameterErrors
 from hydromount.mounts import mount_from_spec
-from hydromount.mounts.clearance import lowest_absolute_pressure
+from hydromount.mounts.clearance import largest_gas_volume, lowest_absolute_pressure
 from hydromount.mounts.nonlinear import LinearisedMount
 from hydromount.network import Network, assemble
 from hydromount.params import ApproximateMountSpec, FluidMountSpec, load_mount, load_vehicle, uses_nominal_amplitude
@@ -335,6 +335,15 @@ def lowest_record_pressure_Pa(network: Network, response: VehicleTimeResponse) -
     return lowest_absolute_pressure(network.clearance_elements[0].model, response.mount_states)
 
 
+def largest_record_gas_volume_m3(network: Network, response: VehicleTimeResponse) -> float:
+    """The largest free-gas volume of the non-linear mount's top chamber over the whole record, start-up
+    transient included, at the record's samples [m^3] (NaN for a linear mount; A24: the law has no
+    chamber volume, so this is what tells whether the cavity would fit in a real top chamber)."""
+    if not network.clearance_elements or response.mount_states is None:
+        return float("nan")
+    return largest_gas_volume(network.clearance_elements[0].model, response.mount_states)
+
+
 def vehicle_tables(
     label: str,
     vehicle_file: Path | str,
@@ -357,4 +366,5 @@ def vehicle_tables(
     harmonics["energy_balance_error"] = response.energy_balance_error
     harmonics["decoupler_switches"] = response.switches
     harmonics["lowest_absolute_pressure_kPa"] = lowest_record_pressure_Pa(network, response) / 1e3
+    harmonics["largest_gas_volume_cm3"] = largest_record_gas_volume_m3(network, response) * 1e6
     return time_table(label, network, response), spectra_table(label, network, response, settings), harmonics
