@@ -7,7 +7,7 @@ less the vapour pressure). Checked here, on mount D recalibrated with 0.01 cm^3 
 recalibration gives back mount D, the bound on the rig by two independent methods at the grid's
 hardest points (and that without the gas the same points fall below absolute vacuum, so the bound
 is the gas's doing), both decouplers over the whole Fig. 8 grid, and that the pipeline's tables
-report the lowest pressure of every non-linear point (mount D of the pipeline is not bounded yet).
+report the lowest pressure of every non-linear point.
 """
 
 from __future__ import annotations
@@ -134,16 +134,43 @@ def test_the_pipeline_tables_report_the_lowest_pressure(built):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=RuntimeError, reason="40 harmonics cannot follow the chamber's flat floor (A24)")
-def test_the_harmonic_balance_follows_the_cavitating_chamber():
-    """Not yet: the harmonic balance (40 harmonics) of the cavitating mount at 2 mm p-p, 15 Hz, where
-    the chamber sits near its vapour pressure for part of the period, against shooting within 0.5 %
-    in |K*|. It does not converge (strict: this test fails loudly once it does, and A24 changes)."""
-    model = rig_model(load_mount(FLUID), 2e-3)
+@pytest.mark.parametrize("mount", ["fluid", "approximate"])
+def test_the_harmonic_balance_follows_the_cavitating_chamber(mount):
+    """The harmonic balance at 2 mm p-p, 15 Hz, where the chamber sits within 0.4 kPa of its vapour
+    pressure for part of the period, against shooting within 0.5 % in K* and 0.5 kPa in the lowest
+    absolute pressure. Stated by p_1 the 40-harmonic balance did not converge here (residual 0.18:
+    the pressure's flat floor); stated by the chamber's volume (BalanceSystem.chamber_unknown) it
+    does."""
+    spec = load_mount(FLUID) if mount == "fluid" else _approximate()
+    model = rig_model(spec, 2e-3)
     drive = RigDrive(15.0, 2e-3)
     shooting = SteadyStateSolver(model, "shooting").solve(drive)
     balance = SteadyStateSolver(model, "harmonic_balance").solve(drive)
+    assert shooting.lowest_absolute_pressure_Pa < spec_vapour_Pa(spec) + 1e3  # it does cavitate here
     assert abs(balance.dynamic_stiffness / shooting.dynamic_stiffness - 1) < 5e-3
+    assert balance.lowest_absolute_pressure_Pa == pytest.approx(shooting.lowest_absolute_pressure_Pa, abs=500.0)
+
+
+def spec_vapour_Pa(spec) -> float:
+    """The vapour pressure [Pa] of a fluid mount or of an approximate mount's fluid model."""
+    return spec.vapour_pressure if hasattr(spec, "vapour_pressure") else spec.fluid.vapour_pressure
+
+
+def test_the_balance_states_the_chamber_by_its_volume():
+    """The inverse of the chamber's volume law (the balance's map from its unknown back to p_1) gives
+    back p_1 to 1e-12 from gauge +400 kPa down to within 1e-8 of the vapour pressure, and the
+    balance's unknown for p_1 is the volume (its rest value 0, its scale the compliance's)."""
+    from hydromount.analysis.harmonic_balance import BalanceSystem
+
+    model = rig_model(load_mount(FLUID), 2e-3)
+    chamber = model.chamber
+    s = np.concatenate([-chamber.offset * (1 - np.logspace(-1, -8, 30)), np.linspace(-9e4, 4e5, 50)])
+    assert np.allclose(chamber.value_of_volume(chamber.volume(s)), s, rtol=1e-12, atol=1e-12 * chamber.offset)
+    system = BalanceSystem(model)
+    assert system.states[system.chamber_unknown] == 0  # P1
+    z = np.zeros((len(system.states), 3))
+    z[system.chamber_unknown] = chamber.volume(np.array([-9.8e4, 0.0, 2e5]))
+    assert np.allclose(system.full_states(z, z)[0], [-9.8e4, 0.0, 2e5], rtol=1e-12)
 
 
 def test_the_cavitation_switch_removes_the_gas():

@@ -11,7 +11,14 @@ them are attributes of the model, so that it never asks which mount it holds:
   coordinate and its rate are frozen at the stop and the balance is smooth: no contact law at all;
 * the plate's gap coordinate ``gap_state`` (one of the positions) and its stop ``gap_state_top``;
 * the conserved quantity (``conserved``, ``conserved_gradient``) and the equation whose mean it
-  implies (``balance_replaced_state``), and the scales of states and equations.
+  implies (``balance_replaced_state``), and the scales of states and equations;
+* ``balance_chamber`` (optional): the top chamber's state and law (:class:`~hydromount.mounts.
+  top_chamber.TopChamber`). That state's unknown series is the chamber's volume change V(s), the
+  integral of its compliance, not s itself: s = V^-1 at each sample, and its equation s' = f becomes
+  V' = c(s) f (for the fluid model the flow balance A_r x' - q_i - q_d, linear in the other states).
+  Where the chamber cavitates, p_1 sits on a flat floor just above the vapour pressure for part of
+  the period, a kink no short series follows, while the volume (the free gas's cavity) is the
+  integral of smooth flows and stays smooth (paper_notes.md, A24).
 
 Each state's series is z_j(t) = c_0 + sum_k (a_k cos k w t + b_k sin k w t), k = 1..H. The residual
 of z' = f(t, z) is formed in the frequency domain, the derivatives exactly (multiplication by k w), f
@@ -145,6 +152,9 @@ class BalanceSystem:
         self.contact_stiffness = model.plate_stiffness
         gradient = model.conserved_gradient(self.rest)
         self._conserved_unit = gradient[model.balance_replaced_state]
+        chamber_state, self.chamber = getattr(model, "balance_chamber", (None, None))
+        self.chamber_unknown = self.states.index(chamber_state) if chamber_state in self.states else None
+        """The unknown stated by the top chamber's volume (module docstring), or None."""
         self._contact_direction()
 
     def _contact_direction(self) -> None:
@@ -164,17 +174,25 @@ class BalanceSystem:
     # -- scales ------------------------------------------------------------------------------------
 
     def unknown_scale(self, amplitude, omega):
-        return self.model.state_scale(amplitude, omega)[self.states]
+        scale = self.model.state_scale(amplitude, omega)[self.states]
+        if self.chamber_unknown is not None:  # a volume: the state's scale times the compliance at rest
+            j = self.states[self.chamber_unknown]
+            scale[self.chamber_unknown] *= float(self.chamber.compliance_at(self.rest[j]))
+        return scale
 
     def equation_scale(self, amplitude, omega):
-        """First-order equations (rates): the state's scale times w; second-order ones: the model's."""
-        scale = self.model.state_scale(amplitude, omega)
+        """First-order equations (rates): the unknown's scale times w; second-order ones: the model's."""
+        scale = self.unknown_scale(amplitude, omega)
         second = self.model.second_order_equation_scale(amplitude, omega)
-        return np.array([second[j] if j in self.velocity_of else scale[j] * omega for j in self.states])
+        return np.array(
+            [second[j] if j in self.velocity_of else scale[i] * omega for i, j in enumerate(self.states)]
+        )
 
     def start(self, width):
         c = np.zeros((len(self.states), width))
         c[:, 0] = self.rest[self.states]
+        if self.chamber_unknown is not None:
+            c[self.chamber_unknown, 0] = self.chamber.volume(c[self.chamber_unknown, 0])
         return c
 
     # -- the law at the samples --------------------------------------------------------------------
@@ -184,6 +202,8 @@ class BalanceSystem:
         positions' derivatives, the frozen states at their stop value."""
         states = np.repeat(self.rest[:, None], z.shape[1], axis=1)
         states[self.states] = z
+        if self.chamber_unknown is not None:
+            states[self.states[self.chamber_unknown]] = self.chamber.value_of_volume(z[self.chamber_unknown])
         for i in self.second_order:
             states[self.velocity_of[self.states[i]]] = dz[i]
         states[self.model.n_periodic :] = 0.0
@@ -199,11 +219,14 @@ class BalanceSystem:
     def residuals(self, z, dz, ddz, x, v):
         """Time-domain residuals (n, N); the plate's row (if any) is lambda_X, its equation without
         the stops' force [the plate's force units]."""
-        f = self.rates(self.full_states(z, dz), x, v)
+        states = self.full_states(z, dz)
+        f = self.rates(states, x, v)
         r = np.empty_like(z)
         for i, j in enumerate(self.states):
             if j in self.velocity_of:
                 r[i] = ddz[i] - f[self.velocity_of[j]]
+            elif i == self.chamber_unknown:
+                r[i] = dz[i] - self.chamber.compliance_at(states[j]) * f[j]  # V' = c(s) s'
             else:
                 r[i] = dz[i] - f[j]
         if self.has_plate:
@@ -224,6 +247,9 @@ class BalanceSystem:
         states = self.full_states(z, dz)
         value = self.model.conserved(states, x) / self._conserved_unit
         gradient = self.model.conserved_gradient(states)[self.states] / self._conserved_unit
+        if self.chamber_unknown is not None:  # d/dV = d/ds / c(s)
+            j = self.states[self.chamber_unknown]
+            gradient[self.chamber_unknown] /= self.chamber.compliance_at(states[j])
         return value, gradient
 
     def transmitted_force(self, z, dz, x, v):

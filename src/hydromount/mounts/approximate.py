@@ -417,6 +417,12 @@ class ApproximateMountModel(ClearanceModel):
         force = p.k_1 * amplitude_m
         return {X_IE: force / (p.m_ie + p.m_de), X_DE: force}
 
+    @property
+    def balance_chamber(self) -> tuple[int, TopChamber]:
+        """(state, law) of the top chamber, which the harmonic balance states by G(F_1) [m] (the volume
+        change over A_r) instead of F_1 (smooth where F_1 sits on the cavitation floor, A24)."""
+        return F1, self.p.top_chamber
+
     def absolute_pressures(self, states: np.ndarray) -> np.ndarray | None:
         """The chambers' absolute pressures F_1 / A_r, F_2 / A_r plus ambient [Pa], (samples, 2) (None
         without A_r)."""

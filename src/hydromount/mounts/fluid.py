@@ -277,6 +277,12 @@ class FluidMountModel(ClearanceModel):
         y[P2] = (invariant + s.piston_area * x - self.chamber.volume(y[P1])) / s.bottom_compliance
         return y
 
+    @property
+    def balance_chamber(self) -> tuple[int, TopChamber]:
+        """(state, law) of the top chamber, which the harmonic balance states by its volume change
+        V_1(p_1) instead of p_1 (its series stays smooth where p_1 sits on the cavitation floor, A24)."""
+        return P1, self.chamber
+
     def conserved_gradient(self, y: np.ndarray) -> np.ndarray:
         """d :meth:`conserved` / d y, state by state (``y`` (states, ...) ; zero rows for the others)."""
         gradient = np.zeros_like(np.asarray(y, dtype=float))

@@ -173,6 +173,33 @@ class TopChamber:
         """The integral of s c(s) from 0 to ``value``."""
         return chamber_energy(value, *self._law)
 
+    def value_of_volume(self, volume, iterations: int = 80):
+        """The inverse of :meth:`volume`: s with volume(s) = ``volume`` (numpy arrays; the units of
+        ``gas`` or of the walls' volume), by Newton. The volume is increasing and concave in s (c > 0
+        and falling: the stage softens and the gas grows below), so Newton from the left of the root
+        climbs to it monotonically; both starts, volume / compliance and the gas's own inverse
+        volume offset / (gas - volume), lie left of the root for a volume below 0 (the walls' and the
+        gas's parts are each negative there), and from volume / compliance right of it for a volume
+        above 0 the first step lands left of it. Iterates are kept inside the gas's domain (at its
+        floor, :data:`PARTIAL_PRESSURE_FLOOR`); a volume beyond the floor's gives the floor."""
+        volume = np.asarray(volume, dtype=float)
+        value = volume / self.compliance
+        if self.gas > 0:
+            below = volume < 0
+            gas_only = np.where(below, volume * self.offset / (self.gas - np.minimum(volume, 0.0)), -np.inf)
+            value = np.where(below, np.maximum(value, gas_only), value)
+            edge = -self.offset * (1.0 - PARTIAL_PRESSURE_FLOOR)
+        else:
+            edge = -np.inf
+        value = np.maximum(value, edge)
+        scale = np.abs(volume) + self.compliance * self.offset * 1e-12
+        for _ in range(iterations):
+            miss = self.volume(value) - volume
+            if np.all(np.abs(miss) <= 1e-14 * scale):
+                break
+            value = np.maximum(value - miss / self.compliance_at(value), edge)
+        return value
+
     def gas_volume(self, value):
         """The free gas's volume at ``value`` by Boyle, gas offset / (s + offset) (the units of ``gas``;
         0 without gas): the cavity the chamber holds there (A24; the law has no chamber volume, so
