@@ -328,17 +328,29 @@ def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
     gave a largest multiplier anywhere in 0.77-0.93 and once called the harmonic balance's (stable)
     orbit unstable: shooting at rtol 1e-8 and 1e-10 and the integrator started from the balance's
     state now agree within 0.005, and all call the orbit stable (the monodromy from the variational
-    equations; shooting.MONODROMY_STEP for the finite-difference one)."""
+    equations; shooting.MONODROMY_STEP for the finite-difference one). On the unbounded mount D
+    (params/mount_D_fluid_unbounded.yaml), whose orbit there is stable: the pipeline's mount D (with
+    the free gas, its chamber stiffer, A24) cavitates at this point and its period-1 orbit is
+    unstable, so shooting rejects it and waits (no multipliers of its answer); there shooting's
+    rejected multiplier and the balance's agree within 0.005 and both exceed 1 (two independent
+    monodromies of the same orbit)."""
     from hydromount.analysis.balance_stability import balance_stability
     from hydromount.analysis.harmonic_balance import HarmonicBalance
     from hydromount.studies.nonlinear_mounts import HARMONIC_BALANCE_HARMONICS
 
-    model = _model(FLUID_FILE, 1e-3, decoupler="fixed")
+    model = _model(UNBOUNDED_FILE, 1e-3, decoupler="fixed")
     found = [CompiledRig(model, rtol=rtol).steady_state(38.0, 1e-3).largest_multiplier for rtol in (1e-8, 1e-10)]
     balance = HarmonicBalance(model, HARMONIC_BALANCE_HARMONICS)
     stability = balance_stability(model, balance, balance.solve(38.0, 1e-3), CompiledRig(model))
     found.append(stability.largest_multiplier)
     assert max(found) - min(found) < 5e-3 and max(found) < 0.9 and stability.stable
+    model = _model(FLUID_FILE, 1e-3, decoupler="fixed")
+    shot = CompiledRig(model).steady_state(38.0, 1e-3)
+    balance = HarmonicBalance(model, HARMONIC_BALANCE_HARMONICS)
+    stability = balance_stability(model, balance, balance.solve(38.0, 1e-3), CompiledRig(model))
+    assert np.isnan(shot.largest_multiplier) and not stability.stable
+    assert shot.rejected_multiplier == pytest.approx(stability.largest_multiplier, abs=5e-3)
+    assert shot.rejected_multiplier > 1.0
     # ... and a step too large breaks an orbit with short free flights: the approximate model at
     # 2 mm, 40 Hz (plate free 9 % of the period) is stable from either start (1e-3 gave 281).
     from hydromount.analysis.harmonic_balance import ClearanceBalance

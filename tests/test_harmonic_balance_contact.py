@@ -123,9 +123,11 @@ def test_epsilon_does_not_change_the_answer():
 @pytest.mark.parametrize("freq_hz", [3.0, 20.0, 45.0])
 def test_a_plate_that_never_reaches_a_stop_is_the_linear_free_plate(mount_file, freq_hz):
     """At 0.1 mm p-p, with laminar resistances, the plate stays inside its gap: the balance (with the
-    DLFT law active) is the linear model with a free decoupler, solved here in closed form."""
+    DLFT law active) is the linear model with a free decoupler, solved here in closed form. Without the
+    free gas: its compliance V_g P / (p_1 + P)^2 is non-linear at any amplitude (here about 1e-5 in K*,
+    above this test's 1e-7), so the linear model is mount D's without it (A24)."""
     amplitude = 1e-4
-    laminar = {"track_turbulent_resistance": 0.0, "decoupler_turbulent_resistance": 0.0}
+    laminar = {"track_turbulent_resistance": 0.0, "decoupler_turbulent_resistance": 0.0, "free_gas_volume": 0.0}
     fluid = load_mount(FLUID_FILE).model_copy(update=laminar)
     s = 2j * np.pi * freq_hz
     if mount_file == FLUID_FILE:
