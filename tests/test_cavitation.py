@@ -131,6 +131,47 @@ def test_the_pipeline_tables_report_the_lowest_pressure(built):
     assert set(lowest.index) == set(models) and linear
     assert lowest[linear].isna().all()
     assert lowest.drop(linear).notna().all()
+    # the pipeline's mount D is the cavitating one: at or above its vapour pressure at every Fig. 8
+    # point and in every Fig. 10 model that keeps the gas (those without it are the attribution's)
+    vapour_kPa = load_mount(built / "params" / "mount_D_fluid.yaml").vapour_pressure / 1e3
+    assert fig8["lowest_absolute_pressure_kPa"].min() >= vapour_kPa
+    gassy = [label for label, model in models.items() if label not in linear and model.get("cavitation", True)]
+    assert len(gassy) >= 3 and (lowest[gassy] >= vapour_kPa).all()
+    largest = fig10.groupby("model")["largest_gas_volume_cm3"].max()
+    assert (largest[gassy] > 0).all() and (largest.drop(linear).drop(gassy) == 0).all()
+
+
+@pytest.mark.slow
+def test_every_fig10_model_of_the_pipeline_stays_above_the_vapour_pressure():
+    """Each non-linear model of the configuration's Fig. 10 (its mount of config/config.yaml, its
+    switches), run on the vehicle under Fig. 9's force and record (compiled integrator): with the gas
+    the lowest absolute pressure over the whole record, start-up included, is at or above the vapour
+    pressure; the models that switch the gas off go below absolute vacuum (so the bound is the
+    gas's doing at this force too)."""
+    from hydromount.analysis.transient import HarmonicForce
+    from hydromount.studies.vehicle_spectra import MountVariant, SpectrumSettings, vehicle_tables
+
+    config = read_yaml_mapping(REPO / "config" / "config.yaml")
+    force = HarmonicForce("engine", config["fig9"]["force_amplitude_n"], config["fig9"]["force_freq_hz"])
+    settings = SpectrumSettings(duration_s=config["fig9"]["duration_s"])
+    vapour_kPa = load_mount(REPO / config["mounts"]["fluid"]).vapour_pressure / 1e3
+    checked = 0
+    for label, model in config["fig10"]["models"].items():
+        if model["mount"] not in ("fluid", "approximate"):
+            continue
+        variant = MountVariant(
+            model.get("decoupler"), model.get("vacuum_stage", True), model.get("turbulent_track", True),
+            model.get("cavitation", True),
+        )  # fmt: skip
+        mount_file = REPO / config["mounts"][model["mount"]]
+        harmonics = vehicle_tables(label, REPO / config["vehicle"], mount_file, force, settings, variant)[2]
+        lowest = harmonics["lowest_absolute_pressure_kPa"].min()
+        if variant.cavitation:
+            assert lowest >= vapour_kPa, label
+            checked += 1
+        else:
+            assert lowest < 0.0, label
+    assert checked >= 5
 
 
 @pytest.mark.slow
