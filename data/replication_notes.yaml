@@ -20,27 +20,29 @@
   not replicated: up to 12 dB near the out-of-phase coupled mode (16.5 Hz); see the Fig. 4(a) row
   (paper_notes.md, A8)
 "Fig. 8 approximate vs fluid model: largest relative |K*| difference on the grid": >-
-  not replicated: within 10 % and 5 deg at 82 % of the grid (all of 0.3 mm and above 30 Hz), but up to 39 %
-  apart below the inertia-track resonance, where the approximate model's single b_ie(X) differs from the
-  fluid model's flow-dependent R_i (paper_notes.md, A16)
+  not replicated: within 10 % and 5 deg at 79 % of the grid (all of 0.3 mm and above 30 Hz), but up to 54 %
+  apart below the inertia-track resonance (3 mm p-p, 7 Hz), where the approximate model's single b_ie(X)
+  differs from the fluid model's flow-dependent R_i (paper_notes.md, A16)
 "Fig. 8 approximate vs fluid model: largest loss-angle difference on the grid": >-
-  not replicated: up to 22.5 deg (0.5 mm p-p, 14 Hz), for the reason of the |K*| row (paper_notes.md, A16)
+  not replicated: up to 18.3 deg (0.5 mm p-p, 16 Hz), for the reason of the |K*| row (paper_notes.md, A16)
 "Fig. 10 slopes of the acceleration spectra: largest difference, fluid (fixed decoupler) vs quasi-linear": >-
-  not replicated over 1-50 Hz: below the 2nd harmonic (1-18 Hz) the slopes agree within 3.3 dB/decade at
-  every mass, but above 20 Hz the fluid model's floor between the harmonic lines is 10-58 dB (median about
-  35 dB) above the quasi-linear spectrum at the body and wheels: the start-up transient mixes with the
-  harmonics (sidebands n f_e +- f_k), which a linear model cannot do (paper_notes.md, A19)
+  not replicated over 1-50 Hz (50 dB/decade apart): below the 2nd harmonic (1-18 Hz) the slopes agree
+  within 3.5 dB/decade at every mass, but above 20 Hz the fluid model's floor between the harmonic lines
+  stands far above the quasi-linear spectrum: the start-up transient mixes with the harmonics (sidebands
+  n f_e +- f_k), which a linear model cannot do (paper_notes.md, A19)
 "Fig. 10 out-of-phase coupled mode resonance (fluid model, fixed decoupler), engine spectrum: peak frequency": >-
-  not replicated: the fluid-mount vehicle has no mode within 1 Hz of 16.6 Hz; linearised at the run's own
-  mount deflection (6.8 mm p-p) its modes are 1.12, 8.73, 11.17, 11.96, 19.1 and 25.15 Hz. In Eqs. (13)-(16)
-  the fluid's inertia acts relative to the body, in the quasi-linear model of Table 4 on m_ie's absolute
-  motion, and the fluid parameters are not mount D's quasi-linear ones (paper_notes.md, A4, A11, A17)
+  holds since mount D cavitates (issue 14; before, with the unbounded chamber, no peak within 1 Hz): a
+  peak at 17.2 Hz in the engine spectrum. Whether it is the out-of-phase coupled mode of the vehicle
+  linearised at the run's own state was not checked: at 1000 N the top chamber's cavity grows to 72 cm^3,
+  beyond any real chamber, so the run's mean state is not mount D's at rest (paper_notes.md, A17, A19, A24)
 "Fig. 10 dominant resonance peak (quasi-linear model): frequency, the worst of the vehicle masses": >-
   not replicated: the highest line is the 10 Hz forced response at every mass; among the resonance peaks
   the vehicle bounce (1.1 Hz) is the highest at four masses, the wheel hops only at the wheels (8.75,
   11.05 Hz). The text's "wheel hop resonance around 11 Hz" is most likely the forced 10 Hz peak next to
   the front wheel hop (paper_notes.md, A19)
 "Fig. 10 dominant resonance peak (fluid model, fixed decoupler): frequency, the worst of the vehicle masses": >-
-  not replicated: as in the quasi-linear model the wheel hops lead only at the wheels; at the front and
-  centre body the highest resonance peak is the body bending (24.6 Hz), and there the 2nd harmonic line
-  (1.65 and 1.3 times the fundamental) is even higher than the forced one (paper_notes.md, A19)
+  not replicated: the highest peak off the forced lines is at 39.6 Hz at the engine and the front body
+  (0.4 Hz below the 4th harmonic line, just outside the 0.3 Hz kept clear of it: that line's skirt, not a
+  resonance), the body bending (24.3 Hz) at the centre body, and near the wheel hops (9.5 and 10.35 Hz)
+  only at the wheels and the rear body; at the front body the 2nd and 3rd harmonic lines (1.27 and 1.91
+  times the fundamental) are higher than the forced one (paper_notes.md, A19)
