@@ -26,27 +26,34 @@ def branch_1mm():
     return model, trace_branch(balance, start, 4.5, step=0.1, max_step=0.3)
 
 
-def test_the_balance_s_branch_loses_stability_at_a_branch_point_and_the_rig_shows_another_orbit(branch_1mm):
-    """From 8 Hz down, the 1 mm p-p period-1 branch the balance follows is stable to about 6.5 Hz and
-    unstable below about 6.3 Hz: a real Floquet multiplier crosses 1 there without a fold, and the
-    bordered Jacobian's determinant changes sign in that same interval: a branch point, where another
-    branch of period-1 orbits leaves. Shooting (the integrator, another method) finds that other orbit
-    at 5.6 Hz: stable, and over 1 % stiffer than the balance's unstable one at the same frequency. At
-    4.8 Hz neither is stable and shooting falls back to waiting for the attractor (Fig. 8 records the
-    attractor there, steady_state_method "waiting")."""
+def test_the_balance_s_branch_loses_stability_by_period_doubling_and_the_rig_shows_the_doubled_orbit(branch_1mm):
+    """From 8 Hz down, the 1 mm p-p period-1 branch the balance follows (mount D cavitating, A24) is
+    stable to about 6.2 Hz and unstable below about 5.95 Hz, without a fold and without a branch
+    point: its largest multiplier is real and negative there and crosses -1 (a period doubling, which
+    the bordered determinant does not see). The rig (the integrator, another method) finds no stable
+    period-1 orbit below it: at 6 Hz the attractor it waits for repeats after 2 periods (Fig. 8
+    records it, steady_state_method "waiting"), and at 4.8 Hz it waits too.
+
+    (With the unbounded mount D, before issue 14, the branch lost stability at a branch point near
+    6.3 Hz through a real multiplier crossing +1, and shooting found a second, stable period-1 orbit
+    at 5.6 Hz: the physics changed, not the tolerance.)"""
+    from hydromount.analysis.balance_stability import balance_stability
+
     model, branch = branch_1mm
     assert branch.stop_reason == "lam_stop" and branch.fold_parameters.size == 0
     freq, mu = branch.freq_hz, branch.largest_multiplier
     assert np.isfinite(mu).all()
-    assert (mu[freq >= 6.6] < 1).all() and (mu[freq <= 6.2] > 1).all()
-    crossing = freq[np.flatnonzero(np.diff(np.sign(mu - 1)))[0]]
-    assert any(lo >= crossing - 0.35 and hi <= crossing + 0.35 for lo, hi in
-               [sorted(interval) for interval in branch.branch_point_intervals])  # fmt: skip
+    assert (mu[freq >= 6.3] < 1).all() and (mu[freq <= 5.95] > 1).all()
+    assert len(branch.branch_point_intervals) == 0
     rig = CompiledRig(model)
-    at = np.argmin(np.abs(freq - 5.6))
-    shooting = rig.steady_state(float(freq[at]), 1e-3)
-    assert shooting.method == "shooting" and shooting.stable
-    assert abs(shooting.dynamic_stiffness) > 1.01 * abs(branch.dynamic_stiffness[at])
+    balance = HarmonicBalance(model, 40)
+    at = int(np.argmin(np.abs(freq - 5.9)))
+    point = balance.solve(float(freq[at]), 1e-3, initial=branch.coefficients[at])
+    multipliers = balance_stability(model, balance, point, rig).multipliers
+    largest = multipliers[np.argmax(np.abs(multipliers))]
+    assert abs(largest.imag) < 1e-9 and largest.real < -1.0  # a flip, not a fold or a branch point
+    doubled = rig.steady_state(6.0, 1e-3)
+    assert doubled.method == "waiting" and doubled.periodic and doubled.repeat_periods == 2
     assert rig.steady_state(4.8, 1e-3).method == "waiting"
 
 
