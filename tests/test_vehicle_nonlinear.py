@@ -26,7 +26,7 @@ from hydromount.studies.vehicle_spectra import (
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
 APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
 FIXED = MountVariant(decoupler="fixed")
-LINEAR_LAWS = MountVariant(decoupler="fixed", vacuum_stage=False, turbulent_track=False)
+LINEAR_LAWS = MountVariant(decoupler="fixed", vacuum_stage=False, turbulent_track=False, cavitation=False)
 
 
 def _force(amplitude_n: float = 1000.0) -> HarmonicForce:
@@ -125,8 +125,8 @@ def test_tiny_engine_force_gives_the_linearised_vehicle(mount_file, variant):
 
 
 def test_linear_laws_give_the_linearised_vehicle_at_full_force():
-    """At 1000 N, with the vacuum stage and the turbulent loss switched off, the fixed-decoupler
-    fluid vehicle is linear: it equals its linearisation to the integration tolerance."""
+    """At 1000 N, with the vacuum stage, the turbulent loss and the free gas (A24) switched off, the
+    fixed-decoupler fluid vehicle is linear: it equals its linearisation to the integration tolerance."""
     force = _force()
     t_s = np.arange(800) / 200.0
     response = time_response(build_vehicle(VEHICLE_FILE, FLUID_FILE, force, LINEAR_LAWS), force, t_s, rtol=1e-9)
@@ -157,16 +157,18 @@ def test_energy_balance_closes_over_the_record(mount_file, variant):
     ("variant", "even_present", "odd_present"),
     [
         (FIXED, True, True),
-        (MountVariant(decoupler="fixed", vacuum_stage=False), False, True),
+        (MountVariant(decoupler="fixed", vacuum_stage=False, cavitation=False), False, True),
         (MountVariant(decoupler="fixed", turbulent_track=False), True, True),
+        (MountVariant(decoupler="fixed", vacuum_stage=False, turbulent_track=False), True, None),
         (LINEAR_LAWS, False, False),
     ],
 )
 def test_super_harmonics_come_from_the_vacuum_stage_and_the_turbulent_loss(variant, even_present, odd_present):
     """Switch each non-linearity off in turn. The turbulent loss R_1 |q| q is odd in q, so alone it
-    can only make odd harmonics; the vacuum stage is one-sided (only below p_v), so it makes even
-    ones. With both off nothing is left above the exact linear system's own floor (the start-up
-    transient's leakage into the steady-state window)."""
+    can only make odd harmonics; the vacuum stage and the cavitation bound are one-sided (only below
+    p_v, and near the vapour pressure), so each makes even ones (odd ones too: not asserted for the
+    cavitation alone, None). With all three off nothing is left above the exact linear system's own
+    floor (the start-up transient's leakage into the steady-state window)."""
     force = _force()
     settings = SpectrumSettings(duration_s=10.0)
     network = build_vehicle(VEHICLE_FILE, FLUID_FILE, force, variant)
@@ -180,10 +182,11 @@ def test_super_harmonics_come_from_the_vacuum_stage_and_the_turbulent_loss(varia
 
     noise = 10 * largest(floor, [2, 3, 4, 5]) + 1e-6
     assert (largest(harmonics, [2, 4]) > 1e-2) == even_present
-    assert (largest(harmonics, [3, 5]) > 1e-2) == odd_present
+    if odd_present is not None:
+        assert (largest(harmonics, [3, 5]) > 1e-2) == odd_present
     if not even_present:
         assert largest(harmonics, [2, 4]) < noise
-    if not odd_present:
+    if odd_present is False:
         assert largest(harmonics, [3, 5]) < noise
 
 

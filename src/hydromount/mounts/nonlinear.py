@@ -57,7 +57,9 @@ def _rubber_mass(engine: Node, m_r: float) -> VoigtElement:
 def _linear_fluid_columns(
     engine: Node, body: Node, p: EffectiveParameters, fixed: bool, decoupler_inertia_on_track: bool
 ) -> MountContribution:
-    """The network of the module docstring for effective parameters ``p``."""
+    """The network of the module docstring for effective parameters ``p``. The top chamber's spring is
+    its stiffness at rest, 1 / c(0): k_1 in series with the free gas's V_g / (A_r^2 P) (A24)."""
+    k_1_at_rest = 1.0 / float(p.top_chamber.compliance_at(0.0))
     track = Node(TRACK_NODE, "Inertia track m_ie", "mount_fluid", 0.0, engine.position_m, owner="mount")
     elements = [
         VoigtElement("mount_rubber", "k_r", engine.name, body.name, p.k_r, p.b_r, "mount"),
@@ -81,7 +83,7 @@ def _linear_fluid_columns(
                 VoigtElement("mount_decoupler_mass", "m_de", chamber.name, body.name, 0.0, 0.0, "mount", p.m_de),
             ]
     elements += [
-        VoigtElement("mount_top_chamber", "k_1", engine.name, chamber.name, p.k_1, 0.0, "mount"),
+        VoigtElement("mount_top_chamber", "k_1", engine.name, chamber.name, k_1_at_rest, 0.0, "mount"),
         VoigtElement("mount_bottom_chamber", "k_2", chamber.name, body.name, p.k_2, 0.0, "mount"),
     ]
     return MountContribution(nodes=tuple(nodes), elements=tuple(elements))
