@@ -31,10 +31,11 @@
   stands far above the quasi-linear spectrum: the start-up transient mixes with the harmonics (sidebands
   n f_e +- f_k), which a linear model cannot do (paper_notes.md, A19)
 "Fig. 10 out-of-phase coupled mode resonance (fluid model, fixed decoupler), engine spectrum: peak frequency": >-
-  holds since mount D cavitates (issue 14; before, with the unbounded chamber, no peak within 1 Hz): a
-  peak at 17.2 Hz in the engine spectrum. Whether it is the out-of-phase coupled mode of the vehicle
-  linearised at the run's own state was not checked: at 1000 N the top chamber's cavity grows to 72 cm^3,
-  beyond any real chamber, so the run's mean state is not mount D's at rest (paper_notes.md, A17, A19, A24)
+  holds by the criterion since mount D cavitates (issue 14; before, with the unbounded chamber, no peak
+  within 1 Hz): a peak at 17.2 Hz in the engine spectrum. It is probably not the out-of-phase coupled
+  mode: the vehicle linearised at the run's own deflection (26.9 mm p-p; the top chamber's cavity grows to
+  72 cm^3, beyond any real chamber) has no mode within 1 Hz of 16.6 Hz (1.12, 8.73, 11.18, 12.11, 19.93,
+  25.94 Hz; tested) (paper_notes.md, A17, A19, A24)
 "Fig. 10 dominant resonance peak (quasi-linear model): frequency, the worst of the vehicle masses": >-
   not replicated: the highest line is the 10 Hz forced response at every mass; among the resonance peaks
   the vehicle bounce (1.1 Hz) is the highest at four masses, the wheel hops only at the wheels (8.75,
