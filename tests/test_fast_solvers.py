@@ -320,7 +320,22 @@ def test_the_balances_limit_blas_to_one_thread():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE])
+@pytest.mark.parametrize(
+    "mount_file",
+    [
+        pytest.param(
+            FLUID_FILE,
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="issue 14: with the cavitating mount D Fig. 7's point (5 Hz, 1 mm p-p) repeats within 40 "
+                "periods in neither method (compiled waiting, Radau), so the two records are not the same samples "
+                "of one cycle; their K* are 9e-5 apart. A test of a non-repeating attractor by its statistics is "
+                "not written yet",
+            ),
+        ),
+        APPROXIMATE_FILE,
+    ],
+)
 def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
     """Fig. 7's point (5 Hz, 1 mm p-p): every waveform the figure shows, from the compiled path's
     steady state (Newton shooting; for the fluid model, whose steady state there repeats only after 8
