@@ -277,6 +277,12 @@ class FluidMountModel(ClearanceModel):
         y[P2] = (invariant + s.piston_area * x - self.chamber.volume(y[P1])) / s.bottom_compliance
         return y
 
+    @property
+    def balance_chamber(self) -> tuple[int, TopChamber]:
+        """(state, law) of the top chamber, which the harmonic balance states by its volume change
+        V_1(p_1) instead of p_1 (its series stays smooth where p_1 sits on the cavitation floor, A24)."""
+        return P1, self.chamber
+
     def conserved_gradient(self, y: np.ndarray) -> np.ndarray:
         """d :meth:`conserved` / d y, state by state (``y`` (states, ...) ; zero rows for the others)."""
         gradient = np.zeros_like(np.asarray(y, dtype=float))
@@ -324,6 +330,10 @@ class FluidMountModel(ClearanceModel):
     def absolute_pressures(self, states: np.ndarray) -> np.ndarray:
         """p_1 and p_2 absolute [Pa], (samples, 2)."""
         return states[:, [P1, P2]] + self.spec.ambient_pressure
+
+    def gas_volumes(self, states: np.ndarray) -> np.ndarray:
+        """The top chamber's free-gas volume [m^3] by Boyle at each sample (A24)."""
+        return self.chamber.gas_volume(states[:, P1])
 
     def chamber_signals(self, states: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         """The chambers' waveforms a figure shows (Fig. 7a), {(quantity, unit): values}: p_1, p_2 [kPa]
