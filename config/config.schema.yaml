@@ -12,6 +12,7 @@ properties:
       direct_inversion: {type: string}
       fluid: {type: string}
       approximate: {type: string}
+      approximate_describing_function: {type: string}
       approximate_flow_law: {type: string}
     # any subset: each study runs when the mounts it needs are given (rules/common.smk, STUDIES)
     additionalProperties: false
@@ -75,7 +76,7 @@ properties:
         additionalProperties:
           type: object
           properties:
-            mount: {enum: [rubber, quasi_linear, fluid, approximate, approximate_flow_law]}
+            mount: {enum: [rubber, quasi_linear, fluid, approximate, approximate_describing_function, approximate_flow_law]}
             decoupler: {enum: [free, fixed]}
             vacuum_stage: {type: boolean}
             turbulent_track: {type: boolean}

@@ -8,7 +8,12 @@ mounts:
   # virtual measurement at direct_inversion_amplitude_pp_mm (rule mount_D_dynamic_stiffness).
   direct_inversion: params/mount_D_direct_inversion.yaml
   fluid: params/mount_D_fluid.yaml
+  # The approximate model in three readings (paper_notes.md, A13, A27); Fig. 8 shows all three.
+  # approximate is the paper's: k_1, b_ie, m_ie at each X from the fluid model's quasi-linear estimate.
   approximate: params/mount_D_approximate.yaml
+  # not the paper's: Table 5 with a describing-function b_ie at the track's resonance flow
+  approximate_describing_function: params/mount_D_approximate_describing_function.yaml
+  # not the paper's: Table 5 with the fluid model's R_i(q) law itself
   approximate_flow_law: params/mount_D_approximate_flow_law.yaml
 direct_inversion_amplitude_pp_mm: 2.0
 # Steady-state and time-domain solvers of the non-linear mounts: the fast paths (Newton shooting on

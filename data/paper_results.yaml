@@ -213,7 +213,7 @@ fig7_waveforms:
 fig8_dynamic_stiffness:
   source: Fig. 8 and the text about it (X = 0.3 ... 3 mm p-p, up to 50 Hz)
   claims:
-    - quantity: "Fig. 8 approximate vs fluid model: largest relative |K*| difference on the grid"
+    - quantity: "Fig. 8 approximate (paper's reading) vs fluid model: largest relative |K*| difference on the grid"
       text: "nearly identical dynamic stiffness spectra are obtained"
       kind: model_magnitude_difference_max
       model: approximate
@@ -221,10 +221,26 @@ fig8_dynamic_stiffness:
       threshold: 0.10
       direction: at_most
       unit: "-"
-    - quantity: "Fig. 8 approximate vs fluid model: largest loss-angle difference on the grid"
+    - quantity: "Fig. 8 approximate (paper's reading) vs fluid model: largest loss-angle difference on the grid"
       text: "nearly identical dynamic stiffness spectra are obtained"
       kind: model_loss_angle_difference_max
       model: approximate
+      reference_model: fluid
+      threshold: 5
+      direction: at_most
+      unit: deg
+    - quantity: "Fig. 8 approximate model with a describing-function b_ie vs fluid model: largest relative |K*| difference"
+      text: "nearly identical dynamic stiffness spectra are obtained"
+      kind: model_magnitude_difference_max
+      model: approximate_describing_function
+      reference_model: fluid
+      threshold: 0.10
+      direction: at_most
+      unit: "-"
+    - quantity: "Fig. 8 approximate model with a describing-function b_ie vs fluid model: largest loss-angle difference"
+      text: "nearly identical dynamic stiffness spectra are obtained"
+      kind: model_loss_angle_difference_max
+      model: approximate_describing_function
       reference_model: fluid
       threshold: 5
       direction: at_most

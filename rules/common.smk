@@ -159,7 +159,7 @@ def amplitude_label(amplitude_pp_mm):
 
 FIG8_AMPLITUDES = [amplitude_label(a) for a in config["fig8"]["amplitudes_pp_mm"]]
 DIRECT_INVERSION_AMPLITUDE = amplitude_label(config["direct_inversion_amplitude_pp_mm"])
-RIG_MOUNTS = {model: MOUNTS[model] for model in ("fluid", "approximate", "approximate_flow_law") if model in MOUNTS}
+RIG_MOUNTS = {model: MOUNTS[model] for model in ("fluid", "approximate", "approximate_describing_function", "approximate_flow_law") if model in MOUNTS}
 
 
 # ---- vehicle (rules/vehicle.smk) --------------------------------------------------------------------

@@ -26,7 +26,7 @@ from hydromount.studies.responses import frequency_grid
 from hydromount.yaml_files import read_yaml_mapping
 
 FLUID = PARAMS / "mount_D_fluid_cavitating.yaml"
-APPROXIMATE = PARAMS / "mount_D_approximate.yaml"  # its fluid model replaced by FLUID below
+APPROXIMATE = PARAMS / "mount_D_approximate_describing_function.yaml"  # its fluid model replaced by FLUID below
 # At 3 mm p-p just below the track's physical resonance the top chamber's pressure swings furthest:
 # without the gas it reaches -194 kPa gauge there (free decoupler; the lowest of the Fig. 8 grid).
 HARDEST = [(3e-3, 17.0), (3e-3, 19.0), (2e-3, 18.0)]

@@ -20,7 +20,7 @@ from hydromount.params import load_mount
 from hydromount.studies.vehicle_spectra import MountVariant, build_vehicle
 
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
-APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+APPROXIMATE_FILE = PARAMS / "mount_D_approximate_describing_function.yaml"
 FLOW_LAW_FILE = PARAMS / "mount_D_approximate_flow_law.yaml"
 CAVITATING_FILE = PARAMS / "mount_D_fluid_cavitating.yaml"  # with free gas: the cavitation bound (A24)
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from conftest import PARAMS, REPO
 
-from hydromount.mounts.rig_models import rig_model
+from hydromount.analysis.approximate_estimate import rig_model
 from hydromount.params import load_mount
 from hydromount.studies.nonlinear_mounts import steady_waveform
 from hydromount.yaml_files import read_yaml_mapping
@@ -27,15 +27,19 @@ def _closed_shares(mount_file, freq_hz, amplitude_pp_m):
 
 
 def test_fig7_closed_share_over_the_whole_repeat_cycle():
-    """Over the whole cycle the fluid model is closed 0.354 of the time (its periods 0.30-0.40), the
-    approximate model 0.332: 0.022 apart, inside the claim's threshold (data/paper_results.yaml), but
-    not the 0.01 the three plotted periods give (paper_notes.md, status table)."""
+    """Over the whole cycle the fluid model is closed 0.354 of the time (its periods 0.30-0.40). The
+    approximate model in the paper's reading (constants from the fluid model's quasi-linear estimate at
+    1 mm, paper_notes.md A27) is closed 0.484: 0.131 apart, outside the claim's threshold
+    (data/paper_results.yaml); with Table 5 and a describing-function b_ie it is closed 0.332, 0.022
+    apart, inside it (0.01 over the three plotted periods alone)."""
     config = read_yaml_mapping(REPO / "config" / "config.yaml")["fig7"]
     freq_hz, amplitude_pp_m = config["freq_hz"], config["amplitude_pp_mm"] * 1e-3
     claims = read_yaml_mapping(REPO / "data" / "paper_results.yaml")["fig7_waveforms"]["claims"]
     threshold = next(c["threshold"] for c in claims if c["kind"] == "closed_fraction_difference")
     fluid_periods, fluid = _closed_shares(PARAMS / "mount_D_fluid.yaml", freq_hz, amplitude_pp_m)
-    approximate_periods, approximate = _closed_shares(PARAMS / "mount_D_approximate.yaml", freq_hz, amplitude_pp_m)
+    _, paper = _closed_shares(PARAMS / "mount_D_approximate.yaml", freq_hz, amplitude_pp_m)
+    _, describing = _closed_shares(PARAMS / "mount_D_approximate_describing_function.yaml", freq_hz, amplitude_pp_m)
     assert len(fluid_periods) > 1 and np.ptp(fluid_periods) > 0.05  # the periods do differ
-    assert abs(fluid - approximate) < threshold
-    assert abs(fluid - approximate) == pytest.approx(0.022, abs=0.002)
+    assert abs(fluid - describing) < threshold < abs(fluid - paper)
+    assert abs(fluid - describing) == pytest.approx(0.022, abs=0.002)
+    assert abs(fluid - paper) == pytest.approx(0.131, abs=0.002)

@@ -15,7 +15,7 @@ from hydromount.params import load_mount
 from hydromount.studies.nonlinear_mounts import stiffness_sweep
 
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
-APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+APPROXIMATE_FILE = PARAMS / "mount_D_approximate_describing_function.yaml"
 FLOW_LAW_FILE = PARAMS / "mount_D_approximate_flow_law.yaml"
 
 

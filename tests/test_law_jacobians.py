@@ -29,7 +29,7 @@ def _jacobian(law, p, y, mode, x, v, jac):
 def _models():
     fluid = load_mount("params/mount_D_fluid.yaml")
     gassy = load_mount("params/mount_D_fluid_cavitating.yaml")
-    approximate = load_mount("params/mount_D_approximate.yaml")
+    approximate = load_mount("params/mount_D_approximate_describing_function.yaml")
     flow_law = load_mount("params/mount_D_approximate_flow_law.yaml")
     bushing = load_mount("params/bushing_example.yaml")
     # far from the paper: a track 20x more turbulent, a chamber 10x stiffer, a plate 5x heavier

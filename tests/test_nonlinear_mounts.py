@@ -13,7 +13,7 @@ from hydromount.mounts.fluid import FluidMountModel
 from hydromount.params import FluidMountSpec, load_mount
 
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
-APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+APPROXIMATE_FILE = PARAMS / "mount_D_approximate_describing_function.yaml"
 CAVITATING_FILE = PARAMS / "mount_D_fluid_cavitating.yaml"
 
 

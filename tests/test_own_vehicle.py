@@ -21,8 +21,8 @@ SUV_MOUNTS = {kind: PARAMS / f"suv_mount_{kind}.yaml" for kind in ("rubber", "qu
 
 def _deflection_pp_m(vehicle, spec, force, amplitude_pp_m):
     """G(X) of the nominal-amplitude fixed point, computed here from the coupled linear network."""
+    from hydromount.analysis.approximate_estimate import mount_from_spec
     from hydromount.analysis.frf import receptance
-    from hydromount.mounts import mount_from_spec
     from hydromount.mounts.nonlinear import LinearisedMount
     from hydromount.network import assemble
 

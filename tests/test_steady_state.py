@@ -9,7 +9,7 @@ from hydromount.analysis.steady_state import METHODS, PeriodicSolution, RigDrive
 from hydromount.mounts.rig_models import rig_model
 from hydromount.params import load_mount
 
-APPROXIMATE_FILE = "params/mount_D_approximate.yaml"
+APPROXIMATE_FILE = "params/mount_D_approximate_describing_function.yaml"
 FLUID_FILE = "params/mount_D_fluid.yaml"
 
 

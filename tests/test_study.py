@@ -104,13 +104,15 @@ def test_the_default_dag_has_every_study_and_the_replication():
     counts = rule_counts()
     paper_rules = {"replication", "rubber_damping_inference", "table1_models", "mount_D_dynamic_stiffness"}
     assert paper_rules <= set(counts)
-    assert counts["fig8_sweep"] == 3 and counts["vehicle_response"] == len(DEFAULT["fig10"]["models"])
+    assert counts["fig8_sweep"] == 4 and counts["vehicle_response"] == len(DEFAULT["fig10"]["models"])
 
 
 @pytest.mark.slow
 def test_the_paper_files_with_a_mount_left_out_are_not_scored(tmp_path):
     config = tmp_path / "subset.yaml"
-    config.write_text("mounts: {approximate: null, approximate_flow_law: null}\nsweeps: []\n")
+    config.write_text(
+        "mounts: {approximate: null, approximate_describing_function: null, approximate_flow_law: null}\nsweeps: []\n"
+    )
     counts = rule_counts("--configfile", str(config))
     assert "replication" not in counts and "rubber_damping_inference" not in counts
     assert "fig7_waveforms" not in counts and counts["fig8_sweep"] == 1

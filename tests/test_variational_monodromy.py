@@ -19,7 +19,7 @@ CASES = {
     "fluid_2mm_10Hz": ("params/mount_D_fluid.yaml", 2e-3, 10.0),
     "fluid_0.5mm_40Hz": ("params/mount_D_fluid.yaml", 0.5e-3, 40.0),
     "fluid_gas_2mm_15Hz": ("params/mount_D_fluid_cavitating.yaml", 2e-3, 15.0),
-    "approximate_1mm_20Hz": ("params/mount_D_approximate.yaml", 1e-3, 20.0),
+    "approximate_1mm_20Hz": ("params/mount_D_approximate_describing_function.yaml", 1e-3, 20.0),
     "approximate_flow_law_2mm_5Hz": ("params/mount_D_approximate_flow_law.yaml", 2e-3, 5.0),
     "bushing_1mm_12Hz": ("params/bushing_example.yaml", 1e-3, 12.0),
 }

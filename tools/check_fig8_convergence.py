@@ -12,14 +12,15 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from hydromount.analysis.approximate_estimate import rig_model
 from hydromount.analysis.rig import run_rig
-from hydromount.mounts.rig_models import rig_model
 from hydromount.params import load_mount
 
 ROOT = Path(__file__).resolve().parents[1]
 FILES = {
     "fluid": "mount_D_fluid.yaml",
     "approximate": "mount_D_approximate.yaml",
+    "approximate_describing_function": "mount_D_approximate_describing_function.yaml",
     "approximate_flow_law": "mount_D_approximate_flow_law.yaml",
 }
 

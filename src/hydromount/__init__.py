@@ -25,7 +25,7 @@ __version__ = "0.1.0"
 _EXPORTS = {
     "load_vehicle": "hydromount.params",
     "load_mount": "hydromount.params",
-    "mount_from_spec": "hydromount.mounts",
+    "mount_from_spec": "hydromount.analysis.approximate_estimate",
     "assemble": "hydromount.network",
     "Network": "hydromount.network",
     "load_network": "hydromount.model",
@@ -36,7 +36,7 @@ _EXPORTS = {
     "frf": "hydromount.analysis.frf",
     "receptance": "hydromount.analysis.frf",
     "blocked_dynamic_stiffness": "hydromount.analysis.stiffness",
-    "rig_model": "hydromount.mounts.rig_models",
+    "rig_model": "hydromount.analysis.approximate_estimate",
     "RigDrive": "hydromount.analysis.steady_state",
     "steady_state": "hydromount.analysis.steady_state",
     "estimate_quasi_linear": "hydromount.studies.quasi_linear_estimate",

@@ -3,7 +3,7 @@ alone (the Snakefile parses with nothing but Snakemake installed; hydromount.swe
 which mounts the study gives, the parameter files' ``name:`` fields for its titles and captions,
 which studies those mounts allow, and whether its inputs are the paper's (by content hash).
 
-"The paper's inputs" are the vehicle and the six mount files of ``config/config.yaml`` as they are in
+"The paper's inputs" are the vehicle and the mount files of ``config/config.yaml`` as they are in
 this repository: the sha256 of each file's bytes, by its role, stored in ``data/paper_inputs.yaml``
 (``python -m hydromount.study --write`` regenerates it, ``--check`` verifies it; tests/test_study.py).
 Only then does the pipeline score its results against the paper's printed numbers (paper_notes.md,
@@ -31,9 +31,10 @@ MOUNT_TYPES = {
     "direct_inversion": "dynamic_stiffness_table",
     "fluid": "fluid",
     "approximate": "approximate",
+    "approximate_describing_function": "approximate",
     "approximate_flow_law": "approximate",
 }
-RIG_MOUNTS = ("fluid", "approximate", "approximate_flow_law")
+RIG_MOUNTS = ("fluid", "approximate", "approximate_describing_function", "approximate_flow_law")
 
 
 class StudyError(ValueError):
@@ -120,7 +121,7 @@ def stored_paper_hashes(path: Path = PAPER_INPUTS_FILE) -> dict:
 
 
 def is_paper_inputs(vehicle: str, mounts: Mapping[str, str], stored: Path = PAPER_INPUTS_FILE) -> bool:
-    """True when the vehicle and all six mounts have the contents of the paper's files."""
+    """True when the vehicle and all the mounts have the contents of the paper's files."""
     return set(mounts) == set(MOUNT_TYPES) and input_hashes(vehicle, mounts) == stored_paper_hashes(stored)
 
 
@@ -132,7 +133,7 @@ def paper_inputs_text(config_path: Path = DEFAULT_CONFIG) -> str:
     lines = [
         "# The paper's inputs: the sha256 of the bytes of each parameter file of config/config.yaml, by",
         "# its key. The pipeline scores results against the paper (results/replication.csv, the captions",
-        "# with the paper's numbers) only when the study's vehicle and all six mounts have these contents",
+        "# with the paper's numbers) only when the study's vehicle and all the mounts have these contents",
         "# (src/hydromount/study.py; paper_notes.md, A26). Written by `python -m hydromount.study --write`;",
         "# tests/test_study.py checks it against the files.",
         f"vehicle: {{file: {config['vehicle']}, sha256: {hashes['vehicle']}}}",

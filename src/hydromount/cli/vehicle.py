@@ -50,7 +50,7 @@ def cmd_vehicle(args) -> None:
         finite_positive("--nominal-amplitude-pp-mm", args.nominal_amplitude_pp_mm)
         if not uses_nominal_amplitude(spec):
             raise UsageError(
-                f"--nominal-amplitude-pp-mm: only an approximate mount with a describing-function b_ie uses it; "
+                f"--nominal-amplitude-pp-mm: only an approximate mount whose constants follow the amplitude uses it; "
                 f"{args.mount} is not one"
             )
     outputs = [p for p in (args.spectra_out, args.time_out, args.harmonics_out) if p]
@@ -161,8 +161,8 @@ def add_vehicle(sub) -> None:
     p.add_argument(
         "--nominal-amplitude-pp-mm",
         type=float,
-        help="approximate mount: the amplitude at which b_ie is evaluated (default: the mount's deflection "
-        "in the vehicle with the coupled linear mount, found by iteration)",
+        help="approximate mount: the amplitude at which its constants (k_1, b_ie, m_ie or b_ie) are evaluated "
+        "(default: the mount's deflection in the vehicle with the coupled linear mount, found by iteration)",
     )
     p.add_argument("--rtol", type=float, default=1e-8, help="integrator tolerance (default: %(default)s)")
     p.add_argument(

@@ -27,7 +27,7 @@ class MountSubsystem(ABC):
         """Nodes and elements this mount adds between ``engine`` and ``body``."""
 
 
-def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None) -> MountSubsystem:
+def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None, estimator=None) -> MountSubsystem:
     """Build the mount sub-system that a validated mount spec describes.
 
     Parameters
@@ -36,7 +36,10 @@ def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None) -> MountS
         From :func:`hydromount.load_mount`.
     nominal_amplitude_pp_m : float, optional
         Mount amplitude [m, peak-to-peak] at which an approximate model (Eqs. 7-12) evaluates its
-        describing-function b_ie; ignored by the other mounts.
+        constants (:func:`hydromount.mounts.rig_models.approximate_parameters`); ignored by the other mounts.
+    estimator : FluidEstimator, optional
+        The fluid model's quasi-linear estimate, which an approximate mount of the paper's reading needs
+        at a nominal amplitude (:func:`hydromount.analysis.approximate_estimate.mount_from_spec` passes it).
 
     Returns
     -------
@@ -49,7 +52,7 @@ def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None) -> MountS
     from hydromount.mounts.stiffness_table import StiffnessTableMount
 
     if spec.type == "approximate":
-        return ApproximateMount(spec, nominal_amplitude_pp_m)
+        return ApproximateMount(spec, nominal_amplitude_pp_m, estimator)
     builders = {
         "rubber": RubberMount,
         "quasi_linear": QuasiLinearMount,

@@ -42,7 +42,7 @@ from hydromount.mounts.approximate import (
 from hydromount.mounts.base import MountSubsystem
 from hydromount.mounts.bushing import HydraulicBushingModel
 from hydromount.mounts.fluid import FluidMountModel
-from hydromount.mounts.rig_models import rig_model
+from hydromount.mounts.rig_models import FluidEstimator, approximate_parameters
 from hydromount.network import ClearanceElement, MountContribution, Node, VoigtElement
 from hydromount.params import GROUND, MOUNT_NODE_NAMES, ApproximateMountSpec
 
@@ -140,25 +140,35 @@ class FluidMount(_ClearanceMount):
 
 class ApproximateMount(_ClearanceMount):
     """The approximate clearance model, Fig. 1(e), Eqs. (7)-(12), with m_r on the engine like the fluid
-    model. A describing-function b_ie is evaluated at the nominal mount amplitude X [m, p-p]
-    (paper_notes.md, A13): in the vehicle that is the mount's deflection, which
+    model. Its constants (the paper's reading: k_1, b_ie, m_ie of the fluid model's quasi-linear
+    estimate; or a describing-function b_ie) are evaluated at the nominal mount amplitude X [m, p-p]
+    (paper_notes.md, A13, A27): in the vehicle that is the mount's deflection, which
     :func:`hydromount.studies.vehicle_spectra.nominal_mount_amplitude_pp_m` estimates. Without one,
-    b_ie is the laminar value (X -> 0), the limit the linearisation uses."""
+    the constants are Table 5's laminar ones (X -> 0), the limit the linearisation uses."""
 
     kind = "approximate"
     figure = "1(e)"
     symbol = "x_ie, x_de, F_1"
 
-    def __init__(self, spec: ApproximateMountSpec, nominal_amplitude_pp_m: float | None = None):
+    def __init__(
+        self,
+        spec: ApproximateMountSpec,
+        nominal_amplitude_pp_m: float | None = None,
+        estimator: FluidEstimator | None = None,
+    ):
         self.spec = spec
         self.name = spec.name
         self.rubber_mass_kg = spec.fluid.m_r
         # None: the small-amplitude limit (laminar b_ie), which is also what the linearisation uses.
         self.nominal_amplitude_pp_m = 0.0 if nominal_amplitude_pp_m is None else float(nominal_amplitude_pp_m)
+        # The quasi-linear estimate of the fluid model (the paper's reading needs it at X > 0;
+        # hydromount.analysis.approximate_estimate.mount_from_spec hands it in).
+        self.estimator = estimator
 
     def effective_parameters(self, amplitude_pp_m: float) -> EffectiveParameters:
-        """Table 5 at the nominal amplitude [m, p-p] (0: laminar b_ie, the small-amplitude limit)."""
-        return rig_model(self.spec, amplitude_pp_m).p
+        """The effective constants at the nominal amplitude [m, p-p] in the file's reading
+        (:func:`hydromount.mounts.rig_models.approximate_parameters`; 0: the small-amplitude limit)."""
+        return approximate_parameters(self.spec, amplitude_pp_m, self.estimator)
 
     def clearance_model(self) -> ApproximateMountModel:
         return ApproximateMountModel(self.effective_parameters(self.nominal_amplitude_pp_m))

@@ -219,17 +219,28 @@ class ApproximateMountSpec(_Frozen):
     source: str = ""
     fluid_model: str
     b_de_scale: Annotated[float, _quantity("dimensionless"), in_range("scale")] = 1.0
-    # How b_ie follows the fluid model's R_i(q) = R_i0 + R_i1 |q| (paper_notes.md, A13):
-    # "describing_function": one constant at the nominal amplitude X (the paper's reading);
-    # "flow_dependent": the same law, b_ie = A_r^2 (R_i0 + R_i1 A_r |x_ie'|).
-    track_resistance: Literal["describing_function", "flow_dependent"] = "describing_function"
+    # Where the effective constants that follow the amplitude come from (paper_notes.md, A13, A18, A27):
+    # "quasi_linear_estimate" (the paper's reading, the default): k_1, b_ie and m_ie at the nominal
+    # amplitude X from the quasi-linear estimate of the fluid model's virtual measurement at X, the
+    # top chamber one constant k_1 (hydromount.analysis.approximate_estimate);
+    # "describing_function": Table 5 with b_ie the describing function of R_i(q) at the flow of the
+    # track's resonance at X (nominal_track_flow), the vacuum stage kept;
+    # "flow_dependent": Table 5 with the fluid law itself, b_ie = A_r^2 (R_i0 + R_i1 A_r |x_ie'|).
+    track_resistance: Literal["quasi_linear_estimate", "describing_function", "flow_dependent"] = (
+        "quasi_linear_estimate"
+    )
     fluid: FluidMountSpec | None = None
 
 
+NOMINAL_AMPLITUDE_READINGS = ("quasi_linear_estimate", "describing_function")
+"""The approximate model's readings whose constants are evaluated at a nominal amplitude X."""
+
+
 def uses_nominal_amplitude(spec) -> bool:
-    """Whether the mount's b_ie is one constant evaluated at a nominal amplitude: an approximate mount
-    with a describing-function b_ie (paper_notes.md, A13, A18); no other mount takes one."""
-    return isinstance(spec, ApproximateMountSpec) and spec.track_resistance == "describing_function"
+    """Whether the mount's constants are evaluated at a nominal amplitude: an approximate mount whose
+    reading is the quasi-linear estimate or the describing function (paper_notes.md, A13, A18); no other
+    mount takes one."""
+    return isinstance(spec, ApproximateMountSpec) and spec.track_resistance in NOMINAL_AMPLITUDE_READINGS
 
 
 class HydraulicBushingSpec(_Frozen):

@@ -37,18 +37,20 @@ def _amplitude_style(k: int, amplitude_pp_mm: float) -> dict:
 
 STIFFNESS_MODEL_WORDS = {
     "fluid": "fluid model (free decoupler)",
-    "approximate": "approximate model",
-    "approximate_flow_law": "approximate model, R_i(q) law",
+    "approximate": "approximate model (paper's reading)",
+    "approximate_describing_function": "approximate (describing-function b_ie)",
+    "approximate_flow_law": "approximate (R_i(q) law)",
 }
 
 
 def stiffness_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
     """Fig. 8: |K*| [N/mm] (top row) and loss angle [deg] (bottom row) vs frequency, a column
-    per model (at most three, 7.2 in), one marker and colour per peak-to-peak amplitude."""
+    per model (at most four, 7.2 in: the fluid model and the approximate model's three readings), one
+    marker and colour per peak-to-peak amplitude."""
     apply_style()
     models = list(dict.fromkeys(table["model"]))
-    if len(models) > 3:
-        raise ValueError(f"at most three models fit a double column, got {len(models)}")
+    if len(models) > 4:
+        raise ValueError(f"at most four models fit a double column, got {len(models)}")
     fig, axes = plt.subplots(2, len(models), figsize=(DOUBLE_COLUMN_IN, 4.3), squeeze=False, sharex=True, sharey="row")
     amplitudes = sorted(set(table["amplitude_pp_mm"]))
     handles = []
@@ -65,7 +67,9 @@ def stiffness_figure(table: pd.DataFrame, title: str = "") -> plt.Figure:
             )
             if column == 0:
                 handles.append(line)
-        axes[0, column].set_title(f"{_panel_letter(column)} {STIFFNESS_MODEL_WORDS.get(model, model)}")
+        # two lines, "(a) name" over "(qualifier)": four panels share a double column
+        words = STIFFNESS_MODEL_WORDS.get(model, model).replace(" (", "\n(", 1)
+        axes[0, column].set_title(f"{_panel_letter(column)} {words}")
         axes[1, column].set_xlabel("frequency f [Hz]")
         _frequency_axis(axes[0, column], table["freq_hz"].max())
     axes[0, 0].set_ylabel("dynamic stiffness |K*| [N/mm]")

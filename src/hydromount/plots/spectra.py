@@ -165,7 +165,7 @@ VEHICLE_MODEL_STYLES = {
     "quasi_linear": {"color": OKABE_ITO["black"], "ls": "-", "lw": 0.9, "label": "quasi-linear"},
     "fluid_fixed": {"color": OKABE_ITO["vermillion"], "ls": "--", "lw": 0.9, "label": "fluid, fixed decoupler"},
     "fluid_free": {"color": OKABE_ITO["blue"], "ls": "-.", "lw": 0.9, "label": "fluid, free decoupler"},
-    "approximate": {"color": OKABE_ITO["bluish_green"], "ls": ":", "lw": 1.3, "label": "approximate"},
+    "approximate": {"color": OKABE_ITO["bluish_green"], "ls": ":", "lw": 1.3, "label": "approximate (paper's reading)"},
     "approximate_flow_law": {
         "color": OKABE_ITO["reddish_purple"],
         "ls": (0, (5, 1, 1, 1, 1, 1)),

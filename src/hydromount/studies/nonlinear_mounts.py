@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from hydromount.analysis.approximate_estimate import rig_model
 from hydromount.analysis.estimation import PARAMETERS, fit_quasi_linear
 from hydromount.analysis.rig import RigResult, run_rig
 from hydromount.errors import ParameterError, ParameterErrors
-from hydromount.mounts.rig_models import has_rig_model, rig_model
+from hydromount.mounts.rig_models import has_rig_model
 from hydromount.studies.solvers import RIG_SOLVERS, WAVEFORM_SOLVERS
 
 HARMONIC_BALANCE_HARMONICS = 40

@@ -14,12 +14,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from hydromount.analysis.approximate_estimate import mount_from_spec
 from hydromount.analysis.frf import receptance, to_db
 from hydromount.analysis.spectra import amplitude_spectrum
 from hydromount.analysis.transient import HarmonicForce
 from hydromount.analysis.vehicle_time import VehicleTimeResponse, time_response
 from hydromount.errors import ParameterError, ParameterErrors
-from hydromount.mounts import mount_from_spec
 from hydromount.mounts.clearance import lowest_absolute_pressure
 from hydromount.mounts.nonlinear import LinearisedMount
 from hydromount.network import Network, assemble
@@ -124,10 +124,12 @@ _NOMINAL_SEARCH_LIMIT_M = 1.0
 
 def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce) -> float:
     """The mount's steady deflection at the forcing frequency, for an approximate model whose
-    describing-function b_ie depends on it (paper_notes.md, A18).
+    constants depend on it: the paper's reading (k_1, b_ie, m_ie from the fluid model's quasi-linear
+    estimate at X) or the describing-function b_ie (paper_notes.md, A18, A27).
 
     The fixed point X = G(X), G(X) the peak-to-peak deflection of the vehicle with the approximate
-    mount's coupled linear network (plate at a stop, b_ie evaluated at X). Whichever way G moves
+    mount's coupled linear network (plate at a stop, its constants evaluated at X; the estimate is
+    made once per X and kept, :mod:`hydromount.analysis.approximate_estimate`). Whichever way G moves
     with X -- on the paper's vehicle more b_ie means less deflection, on a car whose powertrain is
     heavy for its mount (params/suv_half.yaml) more -- X - G(X) is negative at X = 0, so the bracket
     [0, b] is grown by doubling b from G(0) until X - G(X) changes sign, and the root in it is found
@@ -138,7 +140,7 @@ def nominal_mount_amplitude_pp_m(vehicle, spec, force: HarmonicForce) -> float:
     vehicle : VehicleSpec
         The vehicle (Table 2 layout).
     spec : mount spec
-        The mount; anything but an approximate model with a describing-function b_ie gives 0.
+        The mount; anything but an approximate model whose constants take a nominal amplitude gives 0.
     force : HarmonicForce
         The engine force (amplitude [N], frequency [Hz], DOF).
 

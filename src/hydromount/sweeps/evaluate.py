@@ -19,10 +19,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from hydromount.analysis.approximate_estimate import mount_from_spec
 from hydromount.analysis.modal import kinetic_energy_fractions
 from hydromount.analysis.stiffness import blocked_dynamic_stiffness
 from hydromount.analysis.transient import HarmonicForce
-from hydromount.mounts import mount_from_spec
 from hydromount.mounts.nonlinear import LinearisedMount
 from hydromount.network import assemble
 from hydromount.params import ApproximateMountSpec, FluidMountSpec

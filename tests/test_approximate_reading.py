@@ -1,0 +1,227 @@
+"""The paper's reading of the approximate model (paper_notes.md, A27): its effective constants k_1, b_ie,
+m_ie at the nominal amplitude X are the quasi-linear estimate of the fluid model's virtual measurement
+at X; the two readings of Table 5 (describing-function b_ie, the R_i(q) law) stay as labelled files."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from conftest import PARAMS
+
+from hydromount.analysis.approximate_estimate import (
+    ESTIMATE_FREQS_HZ,
+    approximate_parameters,
+    fluid_estimate,
+    fluid_stiffness,
+    mount_from_spec,
+    rig_model,
+)
+from hydromount.analysis.estimation import fit_quasi_linear
+from hydromount.analysis.steady_state import RigDrive, SteadyStateSolver
+from hydromount.errors import ParameterErrors
+from hydromount.mounts.approximate import ApproximateMountModel, effective_parameters
+from hydromount.mounts.rig_models import EstimatorMissingError
+from hydromount.mounts.rig_models import rig_model as mounts_rig_model
+from hydromount.params import load_mount, uses_nominal_amplitude
+
+PAPER_READING = PARAMS / "mount_D_approximate.yaml"
+DESCRIBING_FUNCTION = PARAMS / "mount_D_approximate_describing_function.yaml"
+FLOW_LAW = PARAMS / "mount_D_approximate_flow_law.yaml"
+FLUID = PARAMS / "mount_D_fluid.yaml"
+SUV_APPROXIMATE = PARAMS / "suv_mount_approximate.yaml"
+
+
+def _sweep(model, amplitude_pp_m: float) -> np.ndarray:
+    """K*(f) [N/m] of a clearance model at the estimate's frequencies, by steady-state shooting."""
+    solver, previous, values = SteadyStateSolver(model, "shooting"), None, []
+    for freq in ESTIMATE_FREQS_HZ:
+        previous = solver.solve(RigDrive(freq, amplitude_pp_m), initial=previous)
+        values.append(previous.dynamic_stiffness)
+    return np.asarray(values)
+
+
+def _worst_differences(k: np.ndarray, reference: np.ndarray) -> tuple[float, float]:
+    """Largest relative |K*| difference [-] and loss-angle difference [deg] over the frequencies."""
+    magnitude = np.max(np.abs(np.abs(k) - np.abs(reference)) / np.abs(reference))
+    angle = np.max(np.abs(np.degrees(np.angle(k) - np.angle(reference))))
+    return float(magnitude), float(angle)
+
+
+def test_the_paper_reading_is_the_default_and_the_other_two_are_labelled():
+    paper, describing, flow = (load_mount(path) for path in (PAPER_READING, DESCRIBING_FUNCTION, FLOW_LAW))
+    assert paper.track_resistance == "quasi_linear_estimate"
+    assert describing.track_resistance == "describing_function"
+    assert flow.track_resistance == "flow_dependent"
+    assert paper.fluid == describing.fluid == flow.fluid == load_mount(FLUID)
+    assert "paper's reading" in paper.name and "not the paper's" in flow.name
+    assert uses_nominal_amplitude(paper) and uses_nominal_amplitude(describing) and not uses_nominal_amplitude(flow)
+
+
+@pytest.mark.parametrize("amplitude_pp_m", [2e-3, 3e-3])
+def test_effective_constants_are_the_fits_of_the_fluid_models_virtual_measurement(amplitude_pp_m):
+    """k_1, b_ie, m_ie are the fit's; the fit is that of the studies' sweep of the fluid model (a second
+    route to the same measurement); the rest is Table 5 with a constant top chamber."""
+    from hydromount.studies.nonlinear_mounts import stiffness_sweep
+
+    spec = load_mount(PAPER_READING)
+    p = approximate_parameters(spec, amplitude_pp_m)
+    table = stiffness_sweep(spec.fluid, np.asarray(ESTIMATE_FREQS_HZ), [amplitude_pp_m], "fluid")
+    fit = fit_quasi_linear(table["freq_hz"], table["re_N_per_m"] + 1j * table["im_N_per_m"])
+    for name in ("k_1", "b_ie", "m_ie"):
+        assert getattr(p, name) == pytest.approx(getattr(fit, name), rel=1e-6), name
+    table_5 = effective_parameters(spec.fluid)
+    for name in ("k_r", "b_r", "k_2", "m_de", "b_de", "l_ge"):
+        assert getattr(p, name) == getattr(table_5, name), name
+    assert p.f1_vacuum == -np.inf and p.vacuum_ratio == 1.0 and p.gas_stroke == 0.0 and p.b_ie_per_speed == 0.0
+    # the rig model is built from the same constants
+    assert rig_model(spec, amplitude_pp_m).p == p
+
+
+def test_the_estimate_is_made_once_per_fluid_and_amplitude():
+    spec = load_mount(PAPER_READING)
+    first = fluid_estimate(spec.fluid, 2e-3)
+    hits = fluid_estimate.cache_info().hits
+    assert fluid_estimate(load_mount(FLUID), 2e-3) is first  # an equal spec from another file: a hit
+    approximate_parameters(spec, 2e-3)
+    assert fluid_estimate.cache_info().hits == hits + 2
+
+
+def test_small_amplitude_limit_is_the_linearised_fluid_model():
+    """With the decoupler fixed and X = 0.01 mm p-p (no vacuum stage reached, laminar track flow), the
+    estimate's k_1 and m_ie tend to Table 5's linear values. The quasi-linear model has no k_2, which the
+    fluid model's track branch holds: the fit moves k_1 and m_ie by the order of k_2 / k_1 (1.5 %);
+    b_ie, the smallest of the track's impedances here, is fixed only to ~20 %."""
+    fluid = load_mount(FLUID).model_copy(update={"decoupler": "fixed"})
+    linear = effective_parameters(fluid)
+    fit = fluid_estimate(fluid, 1e-5)
+    ratio = linear.k_2 / linear.k_1
+    assert abs(fit.k_1 / linear.k_1 - 1) < 2 * ratio
+    assert abs(fit.m_ie / linear.m_ie - 1) < 3 * ratio
+    assert abs(fit.b_ie / linear.b_ie - 1) < 0.25
+    # X = 0 is the limit itself, in every reading, with no estimate
+    spec = load_mount(PAPER_READING)
+    at_zero = mounts_rig_model(spec, 0.0).p
+    assert (at_zero.k_1, at_zero.b_ie, at_zero.m_ie) == (linear.k_1, linear.b_ie, linear.m_ie)
+
+
+@pytest.mark.parametrize("amplitude_pp_m", [2e-3, 3e-3])
+def test_the_paper_reading_follows_the_fluid_model_closer_than_the_describing_function(amplitude_pp_m):
+    """At 2 and 3 mm p-p (the decoupler mostly closed) the estimate's constants reproduce the fluid
+    model's K* better, in |K*| and in loss angle, than Table 5 with a describing-function b_ie."""
+    reference = fluid_stiffness(load_mount(FLUID), amplitude_pp_m)
+    paper = _worst_differences(_sweep(rig_model(load_mount(PAPER_READING), amplitude_pp_m), amplitude_pp_m), reference)
+    describing = _worst_differences(
+        _sweep(rig_model(load_mount(DESCRIBING_FUNCTION), amplitude_pp_m), amplitude_pp_m), reference
+    )
+    print(f"X = {amplitude_pp_m * 1e3:g} mm: paper's reading {paper}, describing function {describing}")
+    assert paper[0] < describing[0] and paper[1] < describing[1]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("amplitude_pp_m", [2e-3, 3e-3])
+def test_the_chosen_constants_beat_keeping_the_vacuum_stage_or_taking_k_r_and_b_r(amplitude_pp_m):
+    """Why three constants and a constant top chamber (paper_notes.md, A27): keeping the vacuum stage
+    softens k_1 twice; taking the fit's k_r, b_r too moves the rubber path the decoupler already
+    shapes. Each is further from the fluid model's K* than the choice, in |K*| and loss angle."""
+    fluid = load_mount(FLUID)
+    reference = fluid_stiffness(fluid, amplitude_pp_m)
+    fit = fluid_estimate(fluid, amplitude_pp_m)
+    chosen = approximate_parameters(load_mount(PAPER_READING), amplitude_pp_m)
+    stage_kept = replace(effective_parameters(fluid), k_1=fit.k_1, b_ie=fit.b_ie, m_ie=fit.m_ie)
+    five = replace(chosen, k_r=fit.k_r, b_r=fit.b_r)
+    worst = {
+        name: _worst_differences(_sweep(ApproximateMountModel(p), amplitude_pp_m), reference)
+        for name, p in (("chosen", chosen), ("vacuum stage kept", stage_kept), ("k_r, b_r fitted", five))
+    }
+    print(f"X = {amplitude_pp_m * 1e3:g} mm:", worst)
+    for name in ("vacuum stage kept", "k_r, b_r fitted"):
+        assert worst["chosen"][0] < worst[name][0] and worst["chosen"][1] < worst[name][1], name
+
+
+def test_without_the_estimator_the_mounts_layer_says_where_to_build_it():
+    spec = load_mount(PAPER_READING)
+    with pytest.raises(EstimatorMissingError, match="hydromount.analysis.approximate_estimate"):
+        mounts_rig_model(spec, 2e-3)
+
+
+def test_a_second_car_works_in_the_paper_reading():
+    """The SUV's approximate mount takes its constants from its own fluid model's estimate, on the rig
+    and in the vehicle (the nominal-amplitude fixed point with the estimate at every step)."""
+    from hydromount.analysis.frf import receptance
+    from hydromount.analysis.transient import HarmonicForce
+    from hydromount.mounts.nonlinear import LinearisedMount
+    from hydromount.network import assemble
+    from hydromount.params import load_vehicle
+    from hydromount.studies.vehicle_spectra import nominal_mount_amplitude_pp_m
+
+    spec = load_mount(SUV_APPROXIMATE)
+    assert spec.track_resistance == "quasi_linear_estimate"
+    fit = fluid_estimate(spec.fluid, 2e-3)
+    p = rig_model(spec, 2e-3).p
+    assert (p.k_1, p.b_ie, p.m_ie) == (fit.k_1, fit.b_ie, fit.m_ie)
+    assert np.all(np.isfinite(_sweep(rig_model(spec, 2e-3), 2e-3)))
+    vehicle, force = load_vehicle(PARAMS / "suv_half.yaml"), HarmonicForce("engine", 1000.0, 10.0)
+    nominal = nominal_mount_amplitude_pp_m(vehicle, spec, force)
+    network = assemble(vehicle, LinearisedMount(mount_from_spec(spec), coupled=True, amplitude_pp_m=nominal))
+    h = receptance(network, [force.freq_hz], excitation=force.dof)[0, :, 0]
+    slot = vehicle.mount_slot
+    deflection = 2 * force.amplitude_N * abs(h[network.index(slot.body)] - h[network.index(slot.engine)])
+    assert nominal > 0 and deflection == pytest.approx(nominal, rel=1e-9)
+    # the estimate of the approximate model does not give back the constants it was built from: its
+    # own free plate is counted on top of the fluid model's (paper_notes.md, A27)
+    from hydromount.studies.quasi_linear_estimate import estimate_quasi_linear
+
+    again = estimate_quasi_linear(spec, 2e-3).spec
+    print(f"SUV at 2 mm: k_1 {fit.k_1:.4g} -> {again.k_1:.4g} N/m, m_ie {fit.m_ie:.4g} -> {again.m_ie:.4g} kg")
+    assert again.k_1 < 0.9 * fit.k_1
+
+
+def test_a_bad_reading_names_the_file_and_the_key(tmp_path):
+    (tmp_path / "mount_D_fluid.yaml").write_text(FLUID.read_text())
+    bad = tmp_path / "approximate.yaml"
+    bad.write_text(
+        PAPER_READING.read_text().replace("track_resistance: quasi_linear_estimate", "track_resistance: quasi_linear")
+    )
+    with pytest.raises(ParameterErrors) as caught:
+        load_mount(bad)
+    message = str(caught.value)
+    assert str(bad) in message and "track_resistance" in message and "quasi_linear_estimate" in message
+
+
+def test_the_free_plate_is_what_separates_the_paper_reading_from_the_fluid_model():
+    """At 2 mm the coupled linear model of the estimate's constants (plate held at a stop, Fig. 1(e)
+    coupled: k_1 (k_2 + T) / (k_1 + k_2 + T), T = i w b_ie - w^2 (m_ie + m_de)) is within about the
+    fit's own misfit of the fluid model's K*; the clearance model, whose plate is free for part of the
+    cycle, is further: the estimate already holds the fluid model's free phases (paper_notes.md, A27)."""
+    amplitude_pp_m = 2e-3
+    spec = load_mount(PAPER_READING)
+    reference = fluid_stiffness(spec.fluid, amplitude_pp_m)
+    p = approximate_parameters(spec, amplitude_pp_m)
+    omega = 2 * np.pi * np.asarray(ESTIMATE_FREQS_HZ)
+    track = 1j * omega * p.b_ie - omega**2 * (p.m_ie + p.m_de)
+    coupled = p.k_r + 1j * omega * p.b_r + p.k_1 * (p.k_2 + track) / (p.k_1 + p.k_2 + track)
+    clearance = _sweep(rig_model(spec, amplitude_pp_m), amplitude_pp_m)
+
+    def rms(k):
+        return float(np.sqrt(np.mean(np.abs(k - reference) ** 2 / np.abs(reference) ** 2)))
+
+    misfit = fluid_estimate(spec.fluid, amplitude_pp_m).rms_relative_misfit
+    print(f"rms: coupled {rms(coupled):.4f}, clearance {rms(clearance):.4f}, fit misfit {misfit:.4f}")
+    assert rms(coupled) < 1.5 * misfit < rms(clearance)
+
+
+def test_the_paper_vehicle_nominal_amplitude_in_both_readings():
+    """The fixed point X = G(X) of A18 with the estimate at every step, and with the describing
+    function; printed for paper_notes.md (A18, A27). The paper's reading's coupled mount is softer
+    (k_1 from the estimate, 344 N/mm at 2 mm, against Table 5's 684) and deflects more."""
+    from hydromount.analysis.transient import HarmonicForce
+    from hydromount.params import load_vehicle
+    from hydromount.studies.vehicle_spectra import nominal_mount_amplitude_pp_m
+
+    vehicle, force = load_vehicle(PARAMS / "vehicle_half.yaml"), HarmonicForce("engine", 1000.0, 10.0)
+    paper = nominal_mount_amplitude_pp_m(vehicle, load_mount(PAPER_READING), force)
+    describing = nominal_mount_amplitude_pp_m(vehicle, load_mount(DESCRIBING_FUNCTION), force)
+    print(f"nominal amplitude [mm p-p]: paper's reading {paper * 1e3:.3f}, describing function {describing * 1e3:.3f}")
+    assert paper > describing > 0
