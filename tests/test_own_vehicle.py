@@ -46,13 +46,22 @@ def test_nominal_amplitude_is_found_where_the_deflection_grows_with_it():
     assert nominal == pytest.approx(_deflection_pp_m(vehicle, spec, force, nominal), rel=1e-9)
 
 
-def test_nominal_amplitude_on_the_paper_vehicle_is_still_the_fixed_point():
+@pytest.mark.parametrize(
+    ("mount_name", "deflection_grows"),
+    [("mount_D_approximate_describing_function.yaml", False), ("mount_D_approximate.yaml", True)],
+)
+def test_nominal_amplitude_on_the_paper_vehicle_is_still_the_fixed_point(mount_name, deflection_grows):
+    """With the describing-function b_ie the deflection falls with X (more b_ie, less deflection); in
+    the paper's reading it grows (the estimate's k_1 softens with X), so the root lies above G(0)
+    (paper_notes.md, A18, A27)."""
     from hydromount.studies.vehicle_spectra import nominal_mount_amplitude_pp_m
 
-    vehicle, spec = load_vehicle(VEHICLE_FILE), load_mount(PARAMS / "mount_D_approximate.yaml")
+    vehicle, spec = load_vehicle(VEHICLE_FILE), load_mount(PARAMS / mount_name)
     force = HarmonicForce("engine", 1000.0, 10.0)
     nominal = nominal_mount_amplitude_pp_m(vehicle, spec, force)
-    assert nominal < _deflection_pp_m(vehicle, spec, force, 0.0)
+    at_rest = _deflection_pp_m(vehicle, spec, force, 0.0)
+    print(f"{mount_name}: G(0) = {at_rest * 1e3:.3f} mm, X = {nominal * 1e3:.3f} mm p-p")
+    assert (nominal > at_rest) == deflection_grows
     assert nominal == pytest.approx(_deflection_pp_m(vehicle, spec, force, nominal), rel=1e-9)
 
 

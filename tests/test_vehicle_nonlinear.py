@@ -222,8 +222,8 @@ def test_the_non_linear_models_have_the_8_dof_of_table_1(paper):
 def test_approximate_nominal_amplitude_is_the_mount_deflection_it_produces():
     """The fixed point X = X(b_ie(X)) (A18): the coupled linear approximate vehicle with b_ie at X
     deflects the mount by X (p-p) at the forcing frequency."""
+    from hydromount.analysis.approximate_estimate import mount_from_spec
     from hydromount.analysis.frf import receptance
-    from hydromount.mounts import mount_from_spec
     from hydromount.mounts.nonlinear import LinearisedMount
     from hydromount.studies.vehicle_spectra import nominal_mount_amplitude_pp_m
 
