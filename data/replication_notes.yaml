@@ -40,7 +40,8 @@
   0.022 apart (tests/test_fig7_repeat_cycle.py; paper_notes.md, A27)
 "Fig. 7(b) approximate model: roughness of F2 relative to F1": >-
   not replicated with the paper's reading: with one constant k_1 the top chamber's F_1 no longer flattens in
-  the vacuum stage, so F2 is not much smoother than F1 (paper_notes.md, A27)
+  the vacuum stage, so F2 is not much smoother than F1; with the describing-function reading, whose top
+  chamber keeps the vacuum stage, the row held before issue 14 (paper_notes.md, A27)
 "Fig. 10 slopes of the acceleration spectra: largest difference, fluid (fixed decoupler) vs quasi-linear": >-
   not replicated over 1-50 Hz: below the 2nd harmonic (1-18 Hz) the slopes agree within 3.3 dB/decade at
   every mass, but above 20 Hz the fluid model's floor between the harmonic lines is 10-58 dB (median about

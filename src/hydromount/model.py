@@ -19,7 +19,10 @@ def load_network(
     vehicle_file, mount_file : str or Path
         Parameter files (:func:`hydromount.load_vehicle`, :func:`hydromount.load_mount`).
     nominal_amplitude_pp_m : float, optional
-        For an approximate mount: see :func:`hydromount.mount_from_spec` [m, p-p].
+        For an approximate mount: see :func:`hydromount.mount_from_spec` [m, p-p]. This layer sits
+        below the rig's solvers, so an approximate mount in the paper's reading (its constants from
+        the fluid model's quasi-linear estimate) is built here only at X = None (the small-amplitude
+        limit); at X > 0 use ``hydromount.assemble(vehicle, hydromount.mount_from_spec(spec, X))``.
 
     Returns
     -------
