@@ -108,8 +108,10 @@ def test_small_amplitude_limit_is_the_linearised_fluid_model():
 
 @pytest.mark.parametrize("amplitude_pp_m", [2e-3, 3e-3])
 def test_the_paper_reading_follows_the_fluid_model_closer_than_the_describing_function(amplitude_pp_m):
-    """At 2 and 3 mm p-p (the decoupler mostly closed) the estimate's constants reproduce the fluid
-    model's K* better, in |K*| and in loss angle, than Table 5 with a describing-function b_ie."""
+    """At 2 and 3 mm p-p, at the estimate's 15 frequencies, the estimate's constants reproduce the fluid
+    model's K* better, in the worst |K*| and loss angle, than Table 5 with a describing-function b_ie.
+    Not everywhere: on Fig. 8's 1 Hz grid the 2 mm loss angle is 0.17 deg worse, and at 0.5-1 mm both
+    are worse (the replication table; paper_notes.md, A27)."""
     reference = fluid_stiffness(load_mount(FLUID), amplitude_pp_m)
     paper = _worst_differences(_sweep(rig_model(load_mount(PAPER_READING), amplitude_pp_m), amplitude_pp_m), reference)
     describing = _worst_differences(
