@@ -13,7 +13,7 @@ from hydromount.mounts.fluid import FluidMountModel
 from hydromount.params import FluidMountSpec, load_mount
 
 FLUID_FILE = PARAMS / "mount_D_fluid.yaml"
-APPROXIMATE_FILE = PARAMS / "mount_D_approximate.yaml"
+APPROXIMATE_FILE = PARAMS / "mount_D_approximate_describing_function.yaml"
 UNBOUNDED_FILE = PARAMS / "mount_D_fluid_unbounded.yaml"  # without the free gas (A24)
 
 
