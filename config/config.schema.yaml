@@ -88,5 +88,8 @@ properties:
     description: design sweep files (sweeps/*.yaml); each is planned, run in chunks and gathered
     type: array
     items: {type: string}
+  claims_robustness:
+    description: a sweep file with a claims output (the claims-robustness study); empty for none
+    type: [string, "null"]
 required: [vehicle, mounts, solvers, paper_results, replication_notes, direct_inversion_amplitude_pp_mm, fig4, fig7, fig8, fig9, fig10]
 additionalProperties: false

@@ -62,3 +62,6 @@ fig10:
 # SLURM (profiles/slurm), and gathered into results/sweeps/<name>/table.csv.
 sweeps:
   - sweeps/decoupler_design.yaml
+# Claims robustness (issue 14; paper_notes.md, A27): a sweep file with a claims output; `make all` runs
+# the small example, `make robustness` the full sweep (sweeps/claims_robustness.yaml).
+claims_robustness: sweeps/claims_robustness_example.yaml

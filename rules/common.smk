@@ -118,7 +118,7 @@ def reported_outputs():
         for workflow_rule in workflow.rules
         for pattern in workflow_rule.output
         if is_flagged(pattern, "report")
-        for path in (expand(str(pattern), sweep=list(SWEEPS)) if pattern.get_wildcard_names() else [str(pattern)])
+        for path in (expand(str(pattern), sweep=list(DESIGN_SWEEPS)) if pattern.get_wildcard_names() else [str(pattern)])
     ]
 
 
@@ -209,7 +209,12 @@ def fig10_variant(wildcards):
 # pydantic models are the rules' conda environment's, not this process's).
 from hydromount.sweeps.dag import read_sweep_dag  # noqa: E402
 
-SWEEPS = {sweep.name: sweep for sweep in map(read_sweep_dag, config.get("sweeps", []))}
+DESIGN_SWEEPS = {sweep.name: sweep for sweep in map(read_sweep_dag, config.get("sweeps", []))}
+# The claims-robustness sweep (rule claims_robustness; config claims_robustness: the small example in
+# `make all`, `make robustness` the full sweep): planned, chunked and gathered by the same rules, but
+# not mapped as a design sweep.
+CLAIMS_SWEEP = read_sweep_dag(config["claims_robustness"]) if config.get("claims_robustness") else None
+SWEEPS = {**DESIGN_SWEEPS, **({CLAIMS_SWEEP.name: CLAIMS_SWEEP} if CLAIMS_SWEEP else {})}
 
 
 def sweep_inputs(wildcards):

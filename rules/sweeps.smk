@@ -93,4 +93,36 @@ rule sweep_figures:
 rule sweeps:
     """Only the design sweeps (the target of the SLURM test and of `hydromount bench --sweep`)."""
     input:
-        expand(rules.sweep_gather.output.table, sweep=SWEEPS),
+        expand(rules.sweep_gather.output.table, sweep=DESIGN_SWEEPS),
+
+
+if CLAIMS_SWEEP:
+
+    rule claims_robustness:
+        """How robust each of the paper's rig claims is to the unknowns it omits (issue 14, A27)."""
+        input:
+            table=f"results/sweeps/{CLAIMS_SWEEP.name}/table.csv",
+        output:
+            table=reported(
+                "results/claims_robustness.csv",
+                "report/claims_robustness_table.rst",
+                BEYOND_THE_PAPER,
+                "2. Tables",
+                5,
+                "claims robustness",
+                "fraction of plausible mounts each claim holds in",
+            ),
+            **figure(
+                "figures/claims_robustness",
+                "report/claims_robustness.rst",
+                BEYOND_THE_PAPER,
+                6,
+                "claims robustness",
+                "fraction of plausible mounts each claim holds in",
+            ),
+            best_mount="results/claims_robustness_best_mount.yaml",
+        params:
+            sweep=CLAIMS_SWEEP.path,
+        shell:
+            "{params.hydromount} sweep robustness {params.sweep} --table {input.table} --out {output.table}"
+            " --figure {output.png} --figure {output.pdf} --best-mount {output.best_mount} 2> {log}"

@@ -130,6 +130,26 @@ def cmd_plot(args) -> None:
         write_csv(tradeoff_table(table, sweep), args.tradeoff_table)
 
 
+def cmd_robustness(args) -> None:
+    from hydromount.io import write_csv
+    from hydromount.io_tables import read_result_csv as _read_csv
+    from hydromount.sweeps.robustness import plot_robustness, robustness_table, write_best_mount
+
+    sweep = _sweep(args)
+    table = _read_csv(args.table, ("point_id", "mount", "output", "quantity", "value"), "a gathered sweep table")
+    summary = robustness_table(sweep, table)
+    write_csv(summary, args.out)
+    for figure in args.figure or []:
+        plot_robustness(summary, figure)
+    if args.best_mount:
+        best = write_best_mount(sweep, table, args.best_mount)
+        found = "none accepted" if best is None else f"sample {best}"
+        _log(f"{sweep.name}: best consistent reconstruction: {found}")
+    if len(summary):
+        row = summary.iloc[0]
+        _log(f"{sweep.name}: {row['samples']} of {row['samples_drawn']} samples accepted, {len(summary)} claims")
+
+
 def cmd_bench(args) -> None:
     import pandas as pd
 
@@ -203,6 +223,17 @@ def add_commands(sub) -> None:
     p.add_argument("--mount", help="the mount label the map shows (default: the sweep file's first)")
     p.add_argument("--tradeoff", action="append", help="trade-off figure (PNG, PDF or SVG); repeat for several formats")
     p.add_argument("--tradeoff-table", help="the trade-off's numbers (CSV)")
+
+    p = command(
+        "robustness",
+        "the claims-robustness table (fraction of samples each claim holds in, Wilson 95 % interval, deciding "
+        "unknown), its figure and the best consistent reconstruction, from a gathered claims sweep",
+        cmd_robustness,
+    )
+    p.add_argument("--table", required=True, help="gathered table (CSV) of a sweep with a claims output")
+    p.add_argument("--out", required=True, help="robustness table (CSV)")
+    p.add_argument("--figure", action="append", help="figure (PNG, PDF or SVG); repeat for several formats")
+    p.add_argument("--best-mount", help="the best consistent reconstruction as a mount file (YAML)")
 
     p = command(
         "bench",

@@ -23,6 +23,7 @@ import pandas as pd
 from hydromount.errors import ParameterErrors
 from hydromount.failures import describe_failure, show_traceback
 from hydromount.io import atomic_path, write_csv
+from hydromount.params import load_mount
 from hydromount.sweeps.evaluate import evaluate_point
 from hydromount.sweeps.provenance import PROVENANCE_COLUMN, sweep_provenance
 from hydromount.sweeps.spec import Sweep, point_table
@@ -114,12 +115,20 @@ def run_chunk(
 def _compute(sweep: Sweep, points, log, progress_path, started: float, interrupted: dict):
     """Every point's rows, and the failed points' reasons; :class:`ChunkInterrupted` on a signal."""
     frames, failures = [], []
+    base_specs = {}
     for done, point in enumerate(points, start=1):
         if interrupted["signal"]:
             raise ChunkInterrupted(interrupted["signal"])
         try:
             vehicle, spec = sweep.load(point)
-            rows = evaluate_point(vehicle, spec, sweep.spec.outputs, sweep.spec.solver)
+            base = None
+            if sweep.spec.outputs.claims is not None:  # the claims' calibration starts from the file's mount
+                if point.mount not in base_specs:
+                    base_specs[point.mount] = load_mount(sweep.mount_file(point.mount))
+                base = base_specs[point.mount]
+            rows = evaluate_point(
+                vehicle, spec, sweep.spec.outputs, sweep.spec.solver, sweep.path.parent, base, lambda s: log(f"    {s}")
+            )
         except Exception as exc:  # every failure is reported with its point, then the chunk fails
             if interrupted["signal"]:  # the interrupt, converted into an exception by a library
                 raise ChunkInterrupted(interrupted["signal"]) from None

@@ -22,6 +22,8 @@ class SweepDag:
     vehicle_file: Path
     mount_files: dict[str, Path]
     chunk_count: int
+    claims_files: tuple[Path, ...] = ()
+    """The files of a ``claims`` output (target, paper results, approximate models and their fluid models)."""
 
     def input_files(self) -> list[str]:
         """The sweep file and every parameter file its points read (an approximate mount's fluid
@@ -32,7 +34,7 @@ class SweepDag:
             fluid_model = read_yaml_mapping(path).get("fluid_model")
             if isinstance(fluid_model, str):
                 files.append(str((path.parent / fluid_model).resolve()))
-        return files
+        return files + [str(p) for p in self.claims_files]
 
 
 def _error(path: Path, key: str, problem: str) -> ValueError:
@@ -43,6 +45,26 @@ def _count(path: Path, key: str, value) -> int:
     if not isinstance(value, int) or isinstance(value, bool) or value < 1:
         raise _error(path, key, f"must be a whole number of at least 1, got {value!r}")
     return value
+
+
+def claims_files(path: Path, claims: dict) -> tuple[Path, ...]:
+    """The files a ``claims`` output reads (paths relative to the sweep file ``path``), from its raw mapping."""
+    files = []
+    entries = [claims.get("target"), claims.get("paper_results")]
+    approximate = claims.get("approximate_models")
+    entries += list(approximate.values()) if isinstance(approximate, dict) else []
+    for entry in entries:
+        if not isinstance(entry, str):
+            continue
+        file = (path.parent / entry).resolve()
+        files.append(file)
+        try:
+            fluid_model = read_yaml_mapping(file).get("fluid_model") if file.suffix in (".yaml", ".yml") else None
+        except ValueError:
+            fluid_model = None
+        if isinstance(fluid_model, str):
+            files.append((file.parent / fluid_model).resolve())
+    return tuple(files)
 
 
 def read_sweep_dag(path: Path | str) -> SweepDag:
@@ -75,7 +97,10 @@ def read_sweep_dag(path: Path | str) -> SweepDag:
     else:
         raise _error(path, "sampling", f"'grid' or a mapping with samples and seed, got {sampling!r}")
     chunk_size = _count(path, "chunk_size", data["chunk_size"])
+    outputs = data.get("outputs")
+    claims = outputs.get("claims") if isinstance(outputs, dict) else None
     return SweepDag(
+        claims_files=claims_files(path, claims) if isinstance(claims, dict) else (),
         path=path,
         name=str(data["name"]),
         vehicle_file=(path.parent / str(data["vehicle"])).resolve(),

@@ -8,6 +8,8 @@ columns ``amplitude_pp_mm, freq_hz, mode`` (empty where they do not apply).
   a linear model of the mount (by default the quasi-linear mount fitted to the point's own rig K*,
   as the paper goes from Fig. 8 to Table 4), labelled as in Tables 3-4, and the engine's share of its kinetic
   energy (which mode is the engine bounce, :func:`engine_bounce`).
+- ``claims``: the point's fluid mount calibrated to mount D, then the paper's claims on it
+  (:mod:`hydromount.sweeps.claims`).
 - ``transmitted_force``: the peak |F_T| [N] and the amplitude of its fundamental over the last whole
   periods of a record from rest under the harmonic engine force.
 
@@ -144,8 +146,10 @@ def transmitted_force_rows(vehicle, spec, output: TransmittedForceOutput) -> lis
     ]
 
 
-def evaluate_point(vehicle, spec, outputs: Outputs, solver: str) -> list[dict]:
-    """Every output the sweep file asks for, at one point (validated vehicle and mount specs)."""
+def evaluate_point(vehicle, spec, outputs: Outputs, solver: str, base_dir=None, base_spec=None, log=None) -> list[dict]:
+    """Every output the sweep file asks for, at one point (validated vehicle and mount specs).
+    ``base_dir``: the sweep file's folder (the ``claims`` output's paths are relative to it);
+    ``base_spec``: the sweep file's mount without the point's changes (where its calibration starts)."""
     rows = []
     if outputs.dynamic_stiffness is not None:
         o = outputs.dynamic_stiffness
@@ -154,4 +158,12 @@ def evaluate_point(vehicle, spec, outputs: Outputs, solver: str) -> list[dict]:
         rows += modes_rows(vehicle, spec, outputs.modes, rows)
     if outputs.transmitted_force is not None:
         rows += transmitted_force_rows(vehicle, spec, outputs.transmitted_force)
+    if outputs.claims is not None:
+        from pathlib import Path
+
+        from hydromount.sweeps.claims import claims_rows
+
+        if not isinstance(spec, FluidMountSpec):
+            raise ValueError(f"the claims output needs a fluid mount, got a {spec.type!r} one")
+        rows += claims_rows(spec, base_spec or spec, outputs.claims, Path(base_dir or "."), solver, log)
     return rows

@@ -34,6 +34,12 @@ def _parameter_files(sweep) -> dict[str, Path]:
         for key in ("fluid_model", "table"):
             if isinstance(data.get(key), str):
                 files[f"mounts.{label}.{key}"] = (path.parent / data[key]).resolve()
+    if sweep.spec.outputs.claims is not None:
+        from hydromount.sweeps.dag import claims_files
+
+        claims = sweep.spec.outputs.claims.model_dump(mode="json")
+        for k, file in enumerate(claims_files(sweep.path, claims)):
+            files[f"outputs.claims.{k}"] = file
     return files
 
 

@@ -106,6 +106,10 @@ class RandomAxis(_Frozen):
 
 
 class RandomSampling(_Frozen):
+    """Random points: ``method`` random (independent uniform draws), sobol (a scrambled Sobol
+    sequence) or lhs (a Latin hypercube), each seeded (scipy.stats.qmc for the last two)."""
+
+    method: Literal["random", "sobol", "lhs"] = "random"
     samples: _Count
     # numpy's generator takes any integer from 0 up; 2^64 - 1 is the largest its seed sequence mixes whole.
     seed: Annotated[int, Field(strict=True, ge=0, le=2**64 - 1)]
@@ -158,15 +162,62 @@ class TransmittedForceOutput(_Frozen):
         return self
 
 
+class CalibrationSettings(_Frozen):
+    """Each point's fluid mount is first calibrated to the ``target`` quasi-linear mount at
+    ``amplitude_pp_mm`` (:mod:`hydromount.studies.fluid_calibration`)."""
+
+    amplitude_pp_mm: RigAmplitude_pp_mm = 2.0
+    tolerance: Annotated[_Number, _bounded(1e-4, 0.5, "", "a relative error")] = 0.05
+    max_iterations: Annotated[_Count, Field(le=100)] = 12
+
+
+class Fig7Settings(_Frozen):
+    freq_hz: RigFrequency_Hz = 5.0
+    amplitude_pp_mm: RigAmplitude_pp_mm = 1.0
+
+
+class Fig8Settings(_Frozen):
+    """Fig. 8's grid, as config ``fig8``: amplitudes [mm p-p] and freq_min..freq_max by freq_step [Hz]."""
+
+    amplitudes_pp_mm: Annotated[
+        list[RigAmplitude_pp_mm], Field(max_length=MAX_OUTPUT_FREQUENCIES), AfterValidator(_distinct_list)
+    ]
+    freq_min_hz: RigFrequency_Hz = 1.0
+    freq_max_hz: RigFrequency_Hz = 50.0
+    freq_step_hz: Annotated[_Number, _bounded(0.01, 100.0, "Hz", "a grid step")] = 1.0
+
+    @property
+    def freqs_hz(self):
+        from hydromount.studies.responses import frequency_grid
+
+        return frequency_grid(self.freq_min_hz, self.freq_max_hz, self.freq_step_hz)
+
+
+class ClaimsOutput(_Frozen):
+    """The paper's claims about Figs. 7-8 and the Table 4 estimate, on the point's mount once it is
+    calibrated to ``target`` (paths relative to the sweep file): the claims of ``paper_results``
+    evaluated by :mod:`hydromount.replication` as the replication table does
+    (:mod:`hydromount.sweeps.claims`). ``approximate_models`` maps a Fig. 8 model label to an
+    approximate mount file, whose fluid model is replaced by the point's calibrated one."""
+
+    target: str
+    paper_results: str
+    approximate_models: dict[Annotated[str, Field(pattern=r"^[A-Za-z0-9_]+$")], str] = {}
+    calibration: CalibrationSettings = CalibrationSettings()
+    fig7: Fig7Settings = Fig7Settings()
+    fig8: Fig8Settings
+
+
 class Outputs(_Frozen):
     dynamic_stiffness: DynamicStiffnessOutput | None = None
     modes: ModesOutput | None = None
     transmitted_force: TransmittedForceOutput | None = None
+    claims: ClaimsOutput | None = None
 
     @model_validator(mode="after")
     def _something(self):
-        if self.dynamic_stiffness is None and self.modes is None and self.transmitted_force is None:
-            raise ValueError("ask for at least one of: dynamic_stiffness, modes, transmitted_force")
+        if all(getattr(self, k) is None for k in ("dynamic_stiffness", "modes", "transmitted_force", "claims")):
+            raise ValueError("ask for at least one of: dynamic_stiffness, modes, transmitted_force, claims")
         if self.modes is not None and self.modes.network == "quasi_linear_estimate":
             rig, amplitude = self.dynamic_stiffness, self.modes.amplitude_pp_mm
             if amplitude is None or rig is None or amplitude not in rig.amplitudes_pp_mm:
@@ -349,12 +400,31 @@ def _axis(name: str, entry: GridAxis | RandomAxis, random: bool, path: Path) -> 
     return Axis(name, unit, tuple(float(f"{v:.12g}") for v in values), log=entry.spacing == "log")
 
 
+def unit_samples(sampling: RandomSampling, dimensions: int) -> np.ndarray:
+    """``sampling.samples`` points in the unit cube [0, 1)^dimensions, shape (samples, dimensions):
+    independent uniform draws (``random``, one parameter after the other, as before the other
+    methods existed), a scrambled Sobol sequence (``sobol``; balanced for a power of two) or a Latin
+    hypercube (``lhs``), all from ``sampling.seed``."""
+    n = sampling.samples
+    if sampling.method == "random":
+        rng = np.random.default_rng(sampling.seed)
+        return np.column_stack([rng.random(n) for _ in range(dimensions)]) if dimensions else np.zeros((n, 0))
+    import warnings
+
+    from scipy.stats import qmc
+
+    if sampling.method == "lhs":
+        return qmc.LatinHypercube(d=dimensions, seed=sampling.seed).random(n)
+    with warnings.catch_warnings():  # scipy warns that a Sobol sample not of 2^m points is less balanced
+        warnings.simplefilter("ignore", UserWarning)
+        return qmc.Sobol(d=dimensions, scramble=True, seed=sampling.seed).random(n)
+
+
 def _points(spec: SweepFile, axes: tuple[Axis, ...]) -> tuple[SweepPoint, ...]:
     if isinstance(spec.sampling, RandomSampling):
-        rng = np.random.default_rng(spec.sampling.seed)
+        unit_cube = unit_samples(spec.sampling, len(axes))
         columns = []
-        for axis in axes:
-            u = rng.random(spec.sampling.samples)
+        for axis, u in zip(axes, unit_cube.T, strict=True):
             if axis.distribution == "log_uniform":
                 columns.append(np.exp(np.log(axis.low) + u * (np.log(axis.high) - np.log(axis.low))))
             else:
