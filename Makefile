@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 
-.PHONY: all study test test-fast test-slurm browser install lint lock clean bench bench-sweep docs
+.PHONY: all study robustness test test-fast test-slurm browser install lint lock clean bench bench-sweep docs
 
 all: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/report.html --report-after-run
@@ -18,6 +18,16 @@ all: $(STAMP)
 STUDY ?= config/study_suv.yaml
 study: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile $(STUDY) --report results/report.html --report-after-run
+
+# The claims-robustness study in full (sweeps/claims_robustness.yaml, paper_notes.md A27): the sweep's
+# chunks (progress in results/sweeps/claims_robustness/progress, `hydromount sweep status`; a rerun
+# resumes from the finished chunks), then results/claims_robustness.csv, its figure and the best
+# reconstruction. Locally on CORES, or on SLURM with PROFILE=profiles/slurm. `make all` runs the
+# two-sample example instead (config claims_robustness).
+ROBUSTNESS ?= sweeps/claims_robustness.yaml
+PROFILE ?= profiles/default
+robustness: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --profile $(PROFILE) --config claims_robustness=$(ROBUSTNESS) --until claims_robustness
 
 # Every test but the SLURM ones; prints the ten slowest.
 test: $(STAMP)

@@ -210,7 +210,7 @@ def fig10_variant(wildcards):
 from hydromount.sweeps.dag import read_sweep_dag  # noqa: E402
 
 DESIGN_SWEEPS = {sweep.name: sweep for sweep in map(read_sweep_dag, config.get("sweeps", []))}
-# The claims-robustness sweep (rule claims_robustness; config claims_robustness: the small example in
+# The claims-robustness sweep (config claims_robustness, rules/sweeps.smk: the small example in
 # `make all`, `make robustness` the full sweep): planned, chunked and gathered by the same rules, but
 # not mapped as a design sweep.
 CLAIMS_SWEEP = read_sweep_dag(config["claims_robustness"]) if config.get("claims_robustness") else None
