@@ -1,5 +1,5 @@
 # Claims robustness (issue 14; paper_notes.md, A27): the fluid parameters the paper omits, sampled
-# inside the ranges A24 justifies (a scrambled Sobol sequence), each sample's mount calibrated to
+# inside the ranges A24 justifies (a Latin hypercube: each unknown's range cut into as many strata as samples, one sample in each), each sample's mount calibrated to
 # mount D's quasi-linear parameters at 2 mm p-p within 5 % (hence Table 4), then the paper's claims
 # about Figs. 7-8 and the Table 4 estimate evaluated on it by the replication table's own code.
 # `make robustness` runs it (locally, or PROFILE=profiles/slurm); `hydromount sweep robustness`
@@ -11,7 +11,7 @@ mounts:
   # The base mount: the fixed parameters (decoupler inertance, resistances, area; m_r) and the
   # calibration's start. The cavitating set, since V_g and p_vapour are among the unknowns.
   fluid: ../params/mount_D_fluid_cavitating.yaml
-sampling: {method: sobol, samples: 32, seed: 14}
+sampling: {method: lhs, samples: 24, seed: 14}
 parameters:
   # A24: 15-50 cm^2 for passenger-car mounts, narrowed to at least the decoupler's 20 cm^2 (A_d <= A_r).
   mount.piston_area: {low: 20 cm^2, high: 50 cm^2}

@@ -37,8 +37,9 @@ CALIBRATION_FREQ_HZ = tuple(float(f) for f in np.linspace(1.0, 50.0, 15))
 
 @dataclass(frozen=True)
 class Calibration:
-    """The calibrated spec, its estimate (SI), the relative error of each estimate, the iterations
-    run, and whether every error reached the tolerance; ``history``: the largest error per iteration."""
+    """The calibrated spec, its estimate (SI), the relative error of each estimate, the iteration
+    whose estimate it is, and whether every error reached the tolerance; ``history``: the largest
+    error of each iteration's trial (inf where it failed)."""
 
     spec: object
     estimate: dict
@@ -63,16 +64,18 @@ def quasi_linear_estimate(spec, amplitude_pp_m: float, freq_hz=CALIBRATION_FREQ_
     return {name: float(fit[name]) for name in EFFECTIVE}
 
 
-def calibration_step(spec, estimate: dict, target: dict):
-    """One multiplicative fixed-point update of the five calibrated parameters (:data:`CALIBRATED`)."""
+def calibration_step(spec, estimate: dict, target: dict, damping: float = 1.0):
+    """One multiplicative fixed-point update of the five calibrated parameters (:data:`CALIBRATED`),
+    each misfit ratio raised to its gain times ``damping`` (1: the full step; 1/2^k after k steps
+    back, :func:`calibrate`)."""
     ratio = {name: target[name] / estimate[name] for name in EFFECTIVE}
     return spec.model_copy(
         update={
-            "top_compliance": spec.top_compliance / ratio["k_1"] ** K_1_GAIN,
-            "track_turbulent_resistance": spec.track_turbulent_resistance * ratio["b_ie"] ** B_IE_GAIN,
-            "track_inertance": spec.track_inertance * ratio["m_ie"],
-            "k_r": spec.k_r * ratio["k_r"],
-            "b_r": spec.b_r * ratio["b_r"],
+            "top_compliance": spec.top_compliance / ratio["k_1"] ** (K_1_GAIN * damping),
+            "track_turbulent_resistance": spec.track_turbulent_resistance * ratio["b_ie"] ** (B_IE_GAIN * damping),
+            "track_inertance": spec.track_inertance * ratio["m_ie"] ** damping,
+            "k_r": spec.k_r * ratio["k_r"] ** damping,
+            "b_r": spec.b_r * ratio["b_r"] ** damping,
         }
     )
 
@@ -88,25 +91,41 @@ def calibrate(
     log=None,
 ) -> Calibration:
     """Iterate :func:`calibration_step` from ``spec`` until every estimate is within ``tolerance``
-    (relative) of ``target`` [SI, :data:`EFFECTIVE`] or ``max_iterations`` updates were made.
-    The returned spec is the one whose estimate was measured last (the best one if not converged)."""
+    (relative) of ``target`` [SI, :data:`EFFECTIVE`] or ``max_iterations`` estimates after the first.
+
+    Backtracking: a step whose estimate is worse than the best so far (its largest relative error
+    larger, or the estimate not finite, or the rig solver failing on it) is undone, and the next step
+    is taken from the best spec with half the damping; a step that improves resets the damping to 1.
+    Near mount D's set the full step converges in a few iterations (A11, A24); far from it (another
+    piston area, vacuum stage or gas volume) the full step can overshoot into a mount whose estimate
+    diverges. The returned spec is the best one measured."""
     best = None
     history = []
+    damping = 1.0
+    trial = spec
     for iteration in range(max_iterations + 1):
-        estimate = quasi_linear_estimate(spec, amplitude_pp_m, freq_hz, solver)
-        error = {name: estimate[name] / target[name] - 1 for name in EFFECTIVE}
-        worst = max(abs(v) for v in error.values())
+        try:
+            estimate = quasi_linear_estimate(trial, amplitude_pp_m, freq_hz, solver)
+            error = {name: estimate[name] / target[name] - 1 for name in EFFECTIVE}
+            worst = max(abs(v) for v in error.values())
+        except (ArithmeticError, ValueError, RuntimeError, np.linalg.LinAlgError) as exc:
+            if best is None:  # the start itself cannot be measured
+                raise
+            if log is not None:
+                log(f"calibration iteration {iteration}: the estimate failed ({type(exc).__name__}: {exc})")
+            worst = np.inf
+        if not np.isfinite(worst):
+            worst = np.inf
         history.append(worst)
         if log is not None:
-            log(f"calibration iteration {iteration}: largest relative error {worst:.4f}")
-        if not np.isfinite(worst):
-            break
+            log(f"calibration iteration {iteration}: largest relative error {worst:.4f} (damping {damping:g})")
         if best is None or worst < best[3]:
-            best = (spec, estimate, error, worst, iteration)
-        if worst <= tolerance or iteration == max_iterations:
+            best = (trial, estimate, error, worst, iteration)
+            damping = 1.0
+        else:
+            damping /= 2
+        if best[3] <= tolerance or iteration == max_iterations:
             break
-        spec = calibration_step(spec, estimate, target)
-    if best is None:
-        return Calibration(spec, estimate, error, len(history) - 1, False, tuple(history))
+        trial = calibration_step(best[0], best[1], target, damping)
     spec, estimate, error, worst, iteration = best
     return Calibration(spec, estimate, error, iteration, bool(worst <= tolerance), tuple(history))
