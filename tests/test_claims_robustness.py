@@ -273,3 +273,27 @@ def test_a_small_study_runs_end_to_end_with_the_replication_tables_verdicts(tmp_
     assert ours == dict(zip(replication["quantity"], replication["within_tolerance"].astype(bool), strict=True))
     holds = table[table.output == "claim_holds"].set_index("quantity")["value"].astype(bool).to_dict()
     assert holds == ours
+
+
+@pytest.mark.slow
+def test_the_fig10_claims_of_a_sample_are_the_replication_tables_verdicts():
+    """The optional Fig. 10 part: the vehicle with a fluid mount (decoupler fixed) and with mount D's
+    quasi-linear model, under config fig9's force and record; every Fig. 10 row gets the verdict that
+    build_replication gives on the same tables, and the quasi-linear model's steady state has no
+    super-harmonics (a linear mount cannot make them)."""
+    from hydromount.paper import paper_results
+    from hydromount.params import load_vehicle
+    from hydromount.sweeps.claims import vehicle_tables
+    from hydromount.sweeps.spec import Fig10Settings
+
+    fluid = load_mount(PARAMS / "mount_D_fluid_cavitating.yaml")
+    quasi_linear = load_mount(PARAMS / "mount_quasilinear_D.yaml")
+    tables = vehicle_tables(load_vehicle(PARAMS / "vehicle_half.yaml"), fluid, quasi_linear, Fig10Settings())
+    paper = paper_results()
+    replication = build_replication({"fig10_acceleration_spectra": paper["fig10_acceleration_spectra"]}, tables)
+    ours = {q: h for q, _, _, h in claim_verdicts(paper, tables) if q.startswith("Fig. 10")}
+    assert len(ours) == len(paper["fig10_acceleration_spectra"]["claims"])
+    assert ours == dict(zip(replication["quantity"], replication["within_tolerance"].astype(bool), strict=True))
+    harmonics = tables["fig10_harmonics"]
+    linear = harmonics[(harmonics.model == "quasi_linear") & (harmonics.order > 1) & (harmonics.dof != "mount")]
+    assert linear["relative_to_fundamental"].max() < 1e-3

@@ -44,7 +44,8 @@ BOTTOM_OVER_TOP_COMPLIANCE_MIN = 20.0
 """The ranges a passenger-car mount allows (paper_notes.md, A24's table)."""
 
 CLAIM_STUDIES = ("fig7_waveforms", "fig8_dynamic_stiffness", "quasi_linear_estimates")
-"""The studies of ``data/paper_results.yaml`` whose rows a point evaluates."""
+"""The studies of ``data/paper_results.yaml`` whose rows a point evaluates (and with the output's
+``fig10``, ``fig10_acceleration_spectra``)."""
 
 CALIBRATED_UNITS = {
     "top_compliance": "m^5/N",
@@ -136,12 +137,52 @@ def rig_tables(fluid, approximate_specs: dict, settings, solver: str) -> dict:
     }
 
 
+FIG10_MODEL, FIG10_REFERENCE = "fluid_fixed", "quasi_linear"
+"""The Fig. 10 claims' models (config fig10): the fluid mount with its decoupler fixed, and mount D's
+quasi-linear model."""
+
+
+def vehicle_tables(vehicle, fluid, quasi_linear, settings) -> dict:
+    """Fig. 10's two result tables (``fig10_acceleration_spectra``, ``fig10_harmonics``) for the
+    vehicle with the fluid mount (decoupler fixed) and with the quasi-linear one, the runs of rule
+    vehicle_response (:mod:`hydromount.studies.vehicle_spectra`)."""
+    import pandas as pd
+
+    from hydromount.analysis.transient import HarmonicForce
+    from hydromount.mounts import mount_from_spec
+    from hydromount.network import assemble
+    from hydromount.studies.responses import SpectrumSettings
+    from hydromount.studies.vehicle_spectra import (
+        MountVariant,
+        nominal_mount_amplitude_pp_m,
+        run_vehicle,
+        spectra_table,
+        steady_harmonics,
+    )
+
+    force = HarmonicForce(vehicle.mount_slot.engine, settings.force_amplitude_n, settings.force_freq_hz)
+    record = SpectrumSettings(settings.duration_s, settings.sample_rate_hz, settings.window)
+    spectra, harmonics = [], []
+    for label, spec in ((FIG10_MODEL, MountVariant(decoupler="fixed").apply(fluid)), (FIG10_REFERENCE, quasi_linear)):
+        network = assemble(vehicle, mount_from_spec(spec, nominal_mount_amplitude_pp_m(vehicle, spec, force)))
+        response = run_vehicle(network, force, record, settings.rtol)
+        table = spectra_table(label, network, response, record)
+        spectra.append(table[table["quantity"] == "acceleration"])
+        steady = steady_harmonics(response, network, force)
+        steady.insert(0, "model", label)
+        harmonics.append(steady)
+    return {
+        "fig10_acceleration_spectra": pd.concat(spectra, ignore_index=True),
+        "fig10_harmonics": pd.concat(harmonics, ignore_index=True),
+    }
+
+
 def claim_verdicts(paper: dict, tables: dict) -> list[tuple[str, str, float, bool]]:
     """(quantity, unit, replicated value, holds) of every row of :data:`CLAIM_STUDIES`, one claim at
     a time through :data:`hydromount.replication.ROW_BUILDERS` (the replication table's verdicts): a
     claim that cannot be read is (NaN, False), and does not stop the others."""
     out = []
-    for study in CLAIM_STUDIES:
+    for study in CLAIM_STUDIES + (("fig10_acceleration_spectra",) if "fig10_harmonics" in tables else ()):
         builder, needs = ROW_BUILDERS[study]
         printed = paper[study]
         parts = [{**printed, "claims": [claim]} for claim in printed["claims"]] if "claims" in printed else [printed]
@@ -160,10 +201,11 @@ def claim_verdicts(paper: dict, tables: dict) -> list[tuple[str, str, float, boo
     return out
 
 
-def claims_rows(spec, base_spec, settings, base_dir: Path, solver: str, log=None) -> list[dict]:
+def claims_rows(spec, base_spec, settings, base_dir: Path, solver: str, log=None, vehicle=None) -> list[dict]:
     """Every ``claims`` row of one point (module docstring). ``spec``: the point's fluid mount,
     ``base_spec``: the sweep file's (the calibration starts from its effective values)."""
-    target = target_from_quasi_linear(load_mount(base_dir / settings.target))
+    target_spec = load_mount(base_dir / settings.target)
+    target = target_from_quasi_linear(target_spec)
     cal = settings.calibration
     start = start_at_piston_area(spec, base_spec)
     try:
@@ -198,9 +240,11 @@ def claims_rows(spec, base_spec, settings, base_dir: Path, solver: str, log=None
     }
     try:
         tables = rig_tables(fluid, approximate, settings, solver)
+        if settings.fig10 is not None:
+            tables.update(vehicle_tables(vehicle, fluid, target_spec, settings.fig10))
     except Exception as exc:  # counted as rejected, with the reason in the log
         if log is not None:
-            log(f"rig studies failed: {type(exc).__name__}: {exc}")
+            log(f"rig or vehicle studies failed: {type(exc).__name__}: {exc}")
         rows[-len(CALIBRATED) - 1] = _row("calibration", "accepted", "1", 0)
         return [*rows, _row("calibration", "solver_failed", "1", 1)]
     paper = paper_results(base_dir / settings.paper_results)

@@ -165,5 +165,5 @@ def evaluate_point(vehicle, spec, outputs: Outputs, solver: str, base_dir=None, 
 
         if not isinstance(spec, FluidMountSpec):
             raise ValueError(f"the claims output needs a fluid mount, got a {spec.type!r} one")
-        rows += claims_rows(spec, base_spec or spec, outputs.claims, Path(base_dir or "."), solver, log)
+        rows += claims_rows(spec, base_spec or spec, outputs.claims, Path(base_dir or "."), solver, log, vehicle)
     return rows

@@ -193,9 +193,22 @@ class Fig8Settings(_Frozen):
         return frequency_grid(self.freq_min_hz, self.freq_max_hz, self.freq_step_hz)
 
 
+class Fig10Settings(_Frozen):
+    """Fig. 10 per point: the vehicle with the point's calibrated mount (decoupler ``fixed``, the
+    figure's fluid model) and with ``target``, under the engine force and record of config ``fig9``."""
+
+    force_amplitude_n: Force_N = 1000.0
+    force_freq_hz: RigFrequency_Hz = 10.0
+    duration_s: Duration_s = 20.0
+    sample_rate_hz: SampleRate_Hz = 200.0
+    window: Literal["end_taper", "rectangular", "hann"] = "end_taper"
+    rtol: Annotated[_Number, _bounded(1e-12, 1e-3, "", "a relative tolerance")] = 1e-8
+
+
 class ClaimsOutput(_Frozen):
-    """The paper's claims about Figs. 7-8 and the Table 4 estimate, on the point's mount once it is
-    calibrated to ``target`` (paths relative to the sweep file): the claims of ``paper_results``
+    """The paper's claims about Figs. 7-8, the Table 4 estimate (and Fig. 10 with ``fig10``) on the
+    point's mount once it is calibrated to ``target`` (paths relative to the sweep file): the claims
+    of ``paper_results``
     evaluated by :mod:`hydromount.replication` as the replication table does
     (:mod:`hydromount.sweeps.claims`). ``approximate_models`` maps a Fig. 8 model label to an
     approximate mount file, whose fluid model is replaced by the point's calibrated one."""
@@ -206,6 +219,8 @@ class ClaimsOutput(_Frozen):
     calibration: CalibrationSettings = CalibrationSettings()
     fig7: Fig7Settings = Fig7Settings()
     fig8: Fig8Settings
+    fig10: Fig10Settings | None = None
+    """Also the Fig. 10 claims (about 5-10 s more a point; absent: the rig claims only)."""
 
 
 class Outputs(_Frozen):
