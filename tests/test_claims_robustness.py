@@ -27,6 +27,7 @@ from hydromount.sweeps.robustness import (
     best_point,
     first_order_index,
     noise_level,
+    plot_robustness,
     robustness_table,
     wilson_interval,
     write_best_mount,
@@ -219,6 +220,8 @@ def test_robustness_table_on_a_constructed_case(tmp_path):
     assert b["index_noise_level"] == pytest.approx(noise_level(8))
     assert best_point(table) == 7 and a["best_sample"] == 7 and bool(b["best_sample_holds"])
     assert b["best_sample_value"] == pytest.approx(table.loc[table.point_id == 7, "mount.piston_area_cm2"].iloc[0])
+    plot_robustness(robustness_table(sweep, table), tmp_path / "robustness.png")
+    assert (tmp_path / "robustness.png").stat().st_size > 0
 
 
 def test_the_best_reconstruction_is_a_loadable_mount_file(tmp_path):

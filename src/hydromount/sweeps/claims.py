@@ -178,12 +178,15 @@ def vehicle_tables(vehicle, fluid, quasi_linear, settings) -> dict:
 
 
 def claim_verdicts(paper: dict, tables: dict) -> list[tuple[str, str, float, bool]]:
-    """(quantity, unit, replicated value, holds) of every row of :data:`CLAIM_STUDIES`, one claim at
+    """(quantity, unit, replicated value, holds) of every row of :data:`CLAIM_STUDIES` (and Fig. 10's
+    if ``tables`` holds its tables), one claim at
     a time through :data:`hydromount.replication.ROW_BUILDERS` (the replication table's verdicts): a
     claim that cannot be read is (NaN, False), and does not stop the others."""
     out = []
-    for study in CLAIM_STUDIES + (("fig10_acceleration_spectra",) if "fig10_harmonics" in tables else ()):
+    for study in (*CLAIM_STUDIES, "fig10_acceleration_spectra"):
         builder, needs = ROW_BUILDERS[study]
+        if not all(name in tables for name in needs):  # Fig. 10 only with the output's fig10
+            continue
         printed = paper[study]
         parts = [{**printed, "claims": [claim]} for claim in printed["claims"]] if "claims" in printed else [printed]
         for part in parts:

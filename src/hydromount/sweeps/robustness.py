@@ -49,7 +49,10 @@ def wilson_interval(successes: int, trials: int, z: float = WILSON_Z_95) -> tupl
     denominator = 1 + z**2 / trials
     centre = (p + z**2 / (2 * trials)) / denominator
     half = z * math.sqrt(p * (1 - p) / trials + z**2 / (4 * trials**2)) / denominator
-    return (max(0.0, centre - half), min(1.0, centre + half))
+    # exactly 0 (1) at no (every) success, as the closed form gives; rounding would leave 1e-17
+    low = 0.0 if successes == 0 else max(0.0, centre - half)
+    high = 1.0 if successes == trials else min(1.0, centre + half)
+    return (low, high)
 
 
 def bin_count(samples: int) -> int:
@@ -195,8 +198,9 @@ def plot_robustness(summary: pd.DataFrame, out) -> None:
     y = np.arange(len(summary))[::-1]
     fraction = summary["fraction"].to_numpy(float)
     errors = np.vstack([fraction - summary["ci_low"].to_numpy(float), summary["ci_high"].to_numpy(float) - fraction])
-    ax.barh(y, fraction, color=OKABE_ITO[1], height=0.6)
-    ax.errorbar(fraction, y, xerr=np.nan_to_num(errors), fmt="none", ecolor="black", capsize=2, lw=0.8)
+    errors = np.clip(np.nan_to_num(errors), 0.0, None)
+    ax.barh(y, fraction, color=OKABE_ITO["sky_blue"], height=0.6)
+    ax.errorbar(fraction, y, xerr=errors, fmt="none", ecolor="black", capsize=2, lw=0.8)
     labels = [c if len(c) <= 70 else c[:67] + "..." for c in summary["claim"]]
     ax.set_yticks(y, labels, fontsize=6)
     ax.set_xlim(0, 1)
