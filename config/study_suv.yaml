@@ -26,5 +26,7 @@ fig10:
   run_models: [quasi_linear, fluid_fixed]
   figure_models: [quasi_linear, fluid_fixed]
   other_models: [quasi_linear, fluid_fixed]
-# No design sweep: the example sweep is of the paper's mount D.
+# No design sweep: the example sweep is of the paper's mount D; nor the claims robustness (of the
+# paper's claims about mount D).
 sweeps: []
+claims_robustness: null
