@@ -167,7 +167,8 @@ def test_first_order_index_finds_the_unknown_a_value_depends_on():
     # within 20 bins of x1 little of y's variance is left; x2 scores about the noise level
     assert first_order_index(x1, y) > 0.98
     assert first_order_index(x2, y) < 3 * noise_level(400)
-    assert math.isnan(first_order_index(x1, np.ones(400)))
+    # a value the same in every sample has no deciding unknown, even where its mean rounds (1.1 Hz)
+    assert math.isnan(first_order_index(x1, np.full(400, 1.1)))
 
 
 def _constructed_table(sweep) -> pd.DataFrame:

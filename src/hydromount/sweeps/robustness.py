@@ -63,15 +63,16 @@ def bin_count(samples: int) -> int:
 def first_order_index(x: np.ndarray, y: np.ndarray, bins: int | None = None) -> float:
     """Given-data first-order Sobol index of ``y`` on ``x``: the samples sorted by ``x`` and cut into
     ``bins`` groups of (nearly) equal count, Var of the group means (weighted by count) over Var(y).
-    NaN if y is constant or there are fewer than two samples per bin. Without any dependence it is
+    NaN if y is constant (to 1e-12 relative) or there are fewer than two samples per bin. Without any dependence it is
     about (bins - 1) / (n - 1) (:func:`noise_level`), not 0."""
     x, y = np.asarray(x, float), np.asarray(y, float)
     keep = np.isfinite(x) & np.isfinite(y)
     x, y = x[keep], y[keep]
     bins = bins or bin_count(len(y))
-    total = y.var()
-    if len(y) < 2 * bins or not total > 0:
+    # constant to rounding (the same 1.1 Hz in every sample still has a variance of 5e-32): no index
+    if len(y) < 2 * bins or not np.ptp(y) > 1e-12 * np.abs(y).max():
         return math.nan
+    total = y.var()
     groups = np.array_split(y[np.argsort(x, kind="stable")], bins)
     means = np.array([g.mean() for g in groups])
     weights = np.array([len(g) for g in groups]) / len(y)
