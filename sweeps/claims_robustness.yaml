@@ -1,11 +1,9 @@
 # Claims robustness (issue 14; paper_notes.md, A27): the fluid parameters the paper omits, sampled
-# inside the ranges A24 justifies (a Latin hypercube: each unknown's range cut into as many strata as samples, one sample in each), each sample's mount calibrated to
-# mount D's quasi-linear parameters at 2 mm p-p within 5 % (hence Table 4), then the paper's claims
-# about Figs. 7-8, the Table 4 estimate and Fig. 10 evaluated on it by the replication table's own code.
-# `make robustness` runs it (locally, or PROFILE=profiles/slurm); `hydromount sweep robustness`
-# turns the gathered table into results/claims_robustness.csv. Paths are relative to this file.
+# (a Latin hypercube) inside the ranges A24 justifies, each sample calibrated to mount D's
+# quasi-linear parameters at 2 mm p-p within 5 %, then the paper's claims of Figs. 7, 8, 10 and the
+# Table 4 estimate evaluated on it by the replication table's code. `make robustness` runs it.
 name: claims_robustness
-description: Mount D's unknown fluid parameters sampled, each sample calibrated to mount D, the paper's rig claims on each
+description: Mount D's unknown fluid parameters sampled, each sample calibrated to mount D, the paper's claims on each
 vehicle: ../params/vehicle_half.yaml
 mounts:
   # The base mount: the fixed parameters (decoupler inertance, resistances, area; m_r) and the
@@ -40,6 +38,5 @@ outputs:
     # config fig7 and fig8
     fig7: {freq_hz: 5.0, amplitude_pp_mm: 1.0}
     fig8: {amplitudes_pp_mm: [0.3, 0.5, 1.0, 2.0, 3.0], freq_min_hz: 1.0, freq_max_hz: 50.0, freq_step_hz: 1.0}
-    # config fig9's force and record, config fig10's rtol: the vehicle with the sample's mount (decoupler
-    # fixed) and with mount D's quasi-linear model (about 4 s a sample)
+    # config fig9's record, fig10's rtol
     fig10: {force_amplitude_n: 1000.0, force_freq_hz: 10.0, duration_s: 20.0, sample_rate_hz: 200.0, window: end_taper, rtol: 1.0e-8}

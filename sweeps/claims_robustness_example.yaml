@@ -1,31 +1,18 @@
-# The small example of sweeps/claims_robustness.yaml that `make all` runs (2 samples; issue 14; paper_notes.md, A27): the fluid parameters the paper omits, sampled
-# inside the ranges A24 justifies (a Latin hypercube: each unknown's range cut into as many strata as samples, one sample in each), each sample's mount calibrated to
-# mount D's quasi-linear parameters at 2 mm p-p within 5 % (hence Table 4), then the paper's claims
-# about Figs. 7-8, the Table 4 estimate and Fig. 10 evaluated on it by the replication table's own code.
-# `make robustness` runs it (locally, or PROFILE=profiles/slurm); `hydromount sweep robustness`
-# turns the gathered table into results/claims_robustness.csv. Paths are relative to this file.
+# The two-sample example of sweeps/claims_robustness.yaml (its comments say why each range) that
+# `make all` runs (config claims_robustness; paper_notes.md, A27).
 name: claims_robustness_example
-description: Mount D's unknown fluid parameters sampled, each sample calibrated to mount D, the paper's rig claims on each
+description: Mount D's unknown fluid parameters sampled, each sample calibrated to mount D, the paper's claims on each
 vehicle: ../params/vehicle_half.yaml
 mounts:
-  # The base mount: the fixed parameters (decoupler inertance, resistances, area; m_r) and the
-  # calibration's start. The cavitating set, since V_g and p_vapour are among the unknowns.
   fluid: ../params/mount_D_fluid_cavitating.yaml
 sampling: {method: lhs, samples: 2, seed: 14}
 parameters:
-  # A24: 15-50 cm^2 for passenger-car mounts, narrowed to at least the decoupler's 20 cm^2 (A_d <= A_r).
   mount.piston_area: {low: 20 cm^2, high: 50 cm^2}
-  # A24: Poiseuille for a 4-10 mm track at 4 mPa s times an unsteady-friction factor 1-4.
   mount.track_resistance: {low: 1.5e7 Pa*s/m^3, high: 7.0e7 Pa*s/m^3, distribution: log_uniform}
-  # The bellows: k_2 = A_r^2 / C_2 of 1.3-80 N/mm over the sampled A_r; C_2 >= 20 C_1 is checked after calibration.
   mount.bottom_compliance: {low: 3.0e-10 m^5/N, high: 3.0e-9 m^5/N, distribution: log_uniform}
-  # A24: vacuum-filled, a remainder of free gas.
   mount.free_gas_volume: {low: 0.001 cm^3, high: 0.1 cm^3, distribution: log_uniform}
-  # A24: glycol-water to water, 15-25 C (absolute).
   mount.vapour_pressure: {low: 1.5 kPa, high: 3.2 kPa}
-  # A11's 0.5 mm plate clearance +-40 %: the decoupler switches within the text's 0.3-3 mm p-p.
   mount.decoupler_gap: {low: 0.3 mm, high: 0.7 mm}
-  # The paper's multi-staged C_1(p_1) gives no numbers (A11): where the walls give way, and how much.
   mount.vacuum_pressure: {low: -80 kPa, high: -40 kPa}
   mount.vacuum_compliance_ratio: {low: 2, high: 8, distribution: log_uniform}
 chunk_size: 1

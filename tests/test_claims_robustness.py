@@ -252,7 +252,11 @@ def test_a_small_study_runs_end_to_end_with_the_replication_tables_verdicts(tmp_
         tmp_path,
         sampling={"method": "sobol", "samples": 1, "seed": 14},
         chunk_size=1,
-        **{"outputs.claims.fig8": {"amplitudes_pp_mm": [0.3, 2.0, 3.0], "freq_min_hz": 2.0, "freq_step_hz": 4.0}},
+        # the rig claims only (Fig. 10 has its own test below)
+        **{
+            "outputs.claims.fig8": {"amplitudes_pp_mm": [0.3, 2.0, 3.0], "freq_min_hz": 2.0, "freq_step_hz": 4.0},
+            "outputs.claims.fig10": None,
+        },
     )
     sweep = load_sweep(path)
     table = run_all(sweep, log=lambda line: None)

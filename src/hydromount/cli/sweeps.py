@@ -226,7 +226,7 @@ def add_commands(sub) -> None:
 
     p = command(
         "robustness",
-        "the claims-robustness table (fraction of samples each claim holds in, Wilson 95 % interval, deciding "
+        "the claims-robustness table (fraction of samples each claim holds in, Wilson 95 %% interval, deciding "
         "unknown), its figure and the best consistent reconstruction, from a gathered claims sweep",
         cmd_robustness,
     )
