@@ -23,6 +23,7 @@ outputs:
     paper_results: ../data/paper_results.yaml
     approximate_models:
       approximate: ../params/mount_D_approximate.yaml
+      approximate_describing_function: ../params/mount_D_approximate_describing_function.yaml
       approximate_flow_law: ../params/mount_D_approximate_flow_law.yaml
     calibration: {amplitude_pp_mm: 2.0, tolerance: 0.05, max_iterations: 12}
     # config fig7 and fig8
