@@ -1,7 +1,7 @@
 """Fig. 7's claim that both models keep the decoupler closed for the same share of the period,
 measured over the whole repeat cycle and not only the plotted periods (issue "Physical mount"):
-the fluid model's 5 Hz, 1 mm p-p steady state repeats after several periods, each closed for a
-different share."""
+the fluid model's 5 Hz, 1 mm p-p steady state spans several periods (with the cavitating mount D it
+does not repeat within 40), each closed for a different share."""
 
 from __future__ import annotations
 
@@ -27,11 +27,12 @@ def _closed_shares(mount_file, freq_hz, amplitude_pp_m):
 
 
 def test_fig7_closed_share_over_the_whole_repeat_cycle():
-    """Over the whole cycle the fluid model is closed 0.354 of the time (its periods 0.30-0.40). The
-    approximate model in the paper's reading (constants from the fluid model's quasi-linear estimate at
-    1 mm, paper_notes.md A27) is closed 0.484: 0.131 apart, outside the claim's threshold
-    (data/paper_results.yaml); with Table 5 and a describing-function b_ie it is closed 0.332, 0.022
-    apart, inside it (0.01 over the three plotted periods alone)."""
+    """The cavitating fluid model's steady state (mount D, paper_notes.md A24) does not repeat within
+    40 periods; over the 40 it is closed 0.289 of the time (its periods 0.24-0.34). The approximate
+    model in the paper's reading (constants from the fluid model's quasi-linear estimate at 1 mm,
+    paper_notes.md A27) is closed 0.457: 0.168 apart, outside the claim's threshold
+    (data/paper_results.yaml); with Table 5 and a describing-function b_ie it is closed 0.361, 0.072
+    apart, inside it."""
     config = read_yaml_mapping(REPO / "config" / "config.yaml")["fig7"]
     freq_hz, amplitude_pp_m = config["freq_hz"], config["amplitude_pp_mm"] * 1e-3
     claims = read_yaml_mapping(REPO / "data" / "paper_results.yaml")["fig7_waveforms"]["claims"]
@@ -41,5 +42,5 @@ def test_fig7_closed_share_over_the_whole_repeat_cycle():
     _, describing = _closed_shares(PARAMS / "mount_D_approximate_describing_function.yaml", freq_hz, amplitude_pp_m)
     assert len(fluid_periods) > 1 and np.ptp(fluid_periods) > 0.05  # the periods do differ
     assert abs(fluid - describing) < threshold < abs(fluid - paper)
-    assert abs(fluid - describing) == pytest.approx(0.022, abs=0.002)
-    assert abs(fluid - paper) == pytest.approx(0.131, abs=0.002)
+    assert abs(fluid - describing) == pytest.approx(0.072, abs=0.002)
+    assert abs(fluid - paper) == pytest.approx(0.168, abs=0.002)

@@ -147,7 +147,7 @@ def test_frf_of_the_fluid_mount_at_2_mm_is_close_to_mount_d(tmp_path, capsys):
     arguments += ["--mount", f"d={QUASI_LINEAR_FILE}", "--linearise-at-pp-mm", "2", "--out", str(out)]
     assert main(arguments) == 0
     printed = capsys.readouterr().out
-    assert "fluid: quasi-linear estimate" in printed and "k_1 = 344" in printed
+    assert "fluid: quasi-linear estimate" in printed and "k_1 = 343" in printed  # 343.518 N/mm (cavitating mount D)
     table = pd.read_csv(out).pivot_table(index="freq_hz", columns="mount", values="mag_db")
     assert (table["fluid"] - table["d"]).abs().max() < 3.0
     assert (table["fluid"] - table["d"]).abs().max() > 0.0
