@@ -236,4 +236,6 @@ def test_approximate_nominal_amplitude_is_the_mount_deflection_it_produces():
     h = receptance(network, [10.0], excitation="engine")[0, :, 0]
     deflection = 2 * 1000.0 * abs(h[network.index("front_body")] - h[network.index("engine")])
     assert deflection == pytest.approx(amplitude, rel=1e-6)
-    assert 1e-3 < amplitude < 20e-3
+    # A plausibility range, not the check (that is the fixed point above): the cavitating fluid model
+    # itself deflects 26.9 mm p-p in the same run (A19), and the paper's reading finds 26.8 mm (A18).
+    assert 1e-3 < amplitude < 50e-3
