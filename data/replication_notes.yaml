@@ -29,12 +29,13 @@
   not replicated: up to 52.9 deg (0.5 mm p-p, 16 Hz); 11.4 deg at 2 mm, 8.8 deg at 3 mm, for the reason of
   the |K*| row. The describing-function b_ie gives 18.3 deg, the fluid R_i(q) law 0.03 deg (paper_notes.md, A27)
 "Fig. 8 approximate model with a describing-function b_ie vs fluid model: largest relative |K*| difference": >-
-  not the paper's reading (Table 5, b_ie at the track's resonance flow; paper_notes.md, A13): within 10 % and
+  not replicated, in a reading that is not the paper's (Table 5, b_ie at the track's resonance flow;
+  paper_notes.md, A13): within 10 % and
   5 deg at 78.8 % of the grid (all of 0.3 mm and above 30 Hz), but up to 53.7 % apart (3 mm, 7 Hz) below the
   inertia-track resonance, where its single b_ie(X) differs from the fluid model's flow-dependent R_i; the
   cavitating mount D (A24) moved it from 39.0 % (paper_notes.md, A16)
 "Fig. 8 approximate model with a describing-function b_ie vs fluid model: largest loss-angle difference": >-
-  not the paper's reading: up to 18.3 deg (0.5 mm p-p, 16 Hz), for the reason of its |K*| row (paper_notes.md, A16)
+  not replicated, in a reading that is not the paper's: up to 18.3 deg (0.5 mm p-p, 16 Hz), for the reason of its |K*| row (paper_notes.md, A16)
 "Fig. 7 share of the period with the decoupler closed: approximate minus fluid": >-
   not replicated with the paper's reading of the approximate model (constants from the quasi-linear estimate
   at 1 mm): closed 0.457 of the period against the cavitating fluid model's 0.289 over its 40 periods (it

@@ -212,8 +212,11 @@ from hydromount.sweeps.dag import read_sweep_dag  # noqa: E402
 DESIGN_SWEEPS = {sweep.name: sweep for sweep in map(read_sweep_dag, config.get("sweeps", []))}
 # The claims-robustness sweep (config claims_robustness, rules/sweeps.smk: the small example in
 # `make all`, `make robustness` the full sweep): planned, chunked and gathered by the same rules, but
-# not mapped as a design sweep.
-CLAIMS_SWEEP = read_sweep_dag(config["claims_robustness"]) if config.get("claims_robustness") else None
+# not mapped as a design sweep. It scores the paper's claims about the paper's mount D, so like the
+# replication table it runs only on the paper's inputs (PAPER_INPUTS).
+CLAIMS_SWEEP = (
+    read_sweep_dag(config["claims_robustness"]) if config.get("claims_robustness") and PAPER_INPUTS else None
+)
 SWEEPS = {**DESIGN_SWEEPS, **({CLAIMS_SWEEP.name: CLAIMS_SWEEP} if CLAIMS_SWEEP else {})}
 
 

@@ -116,6 +116,39 @@ def test_both_decouplers_stay_above_the_vapour_pressure_over_the_fig8_grid(decou
     assert table["lowest_absolute_pressure_kPa"].min() >= spec.vapour_pressure / 1e3
 
 
+def _paper_reading_mounts(root) -> list[str]:
+    """The config's mount keys in the paper's reading of the approximate model (A27)."""
+    config = read_yaml_mapping(root / "config" / "config.yaml")
+    keys = []
+    for key, path in config["mounts"].items():
+        if path and "approximate" in key:
+            spec = load_mount(root / path)
+            if getattr(spec, "track_resistance", "") == "quasi_linear_estimate":
+                keys.append(key)
+    return keys
+
+
+@pytest.mark.pipeline
+@pytest.mark.xdist_group("pipeline")
+@pytest.mark.xfail(
+    strict=True,
+    reason="issue 14: the paper's reading of the approximate model has no pressure bound (one constant k_1, "
+    "no gas, A27): -112.8 kPa absolute on the Fig. 8 grid, -406 kPa in Fig. 10",
+)
+def test_the_paper_reading_of_the_approximate_model_stays_above_the_vapour_pressure(built):
+    """Not yet: the paper's reading on the rig (Fig. 8) and in the vehicle (Fig. 10) at or above the
+    vapour pressure, as every other model with the gas is."""
+    vapour_kPa = load_mount(built / "params" / "mount_D_fluid.yaml").vapour_pressure / 1e3
+    unbounded = _paper_reading_mounts(built)
+    assert unbounded
+    fig8 = pd.read_csv(built / "results" / "fig8_dynamic_stiffness.csv")
+    assert fig8.loc[fig8["model"].isin(unbounded), "lowest_absolute_pressure_kPa"].min() >= vapour_kPa
+    fig10 = pd.read_csv(built / "results" / "fig10_harmonics.csv")
+    models = read_yaml_mapping(built / "config" / "config.yaml")["fig10"]["models"]
+    labels = [label for label, model in models.items() if model["mount"] in unbounded]
+    assert (fig10[fig10["model"].isin(labels)]["lowest_absolute_pressure_kPa"] >= vapour_kPa).all()
+
+
 @pytest.mark.pipeline
 @pytest.mark.xdist_group("pipeline")
 def test_the_pipeline_tables_report_the_lowest_pressure(built):
@@ -134,8 +167,15 @@ def test_the_pipeline_tables_report_the_lowest_pressure(built):
     # the pipeline's mount D is the cavitating one: at or above its vapour pressure at every Fig. 8
     # point and in every Fig. 10 model that keeps the gas (those without it are the attribution's)
     vapour_kPa = load_mount(built / "params" / "mount_D_fluid.yaml").vapour_pressure / 1e3
-    assert fig8["lowest_absolute_pressure_kPa"].min() >= vapour_kPa
-    gassy = [label for label, model in models.items() if label not in linear and model.get("cavitation", True)]
+    # except the paper's reading of the approximate model, whose top chamber is one constant k_1 without
+    # the gas (A27): the strict xfail below
+    unbounded = _paper_reading_mounts(built)
+    assert fig8.loc[~fig8["model"].isin(unbounded), "lowest_absolute_pressure_kPa"].min() >= vapour_kPa
+    gassy = [
+        label
+        for label, model in models.items()
+        if label not in linear and model.get("cavitation", True) and model["mount"] not in unbounded
+    ]
     assert len(gassy) >= 3 and (lowest[gassy] >= vapour_kPa).all()
     largest = fig10.groupby("model")["largest_gas_volume_cm3"].max()
     assert (largest[gassy] > 0).all() and (largest.drop(linear).drop(gassy) == 0).all()
@@ -155,9 +195,10 @@ def test_every_fig10_model_of_the_pipeline_stays_above_the_vapour_pressure():
     force = HarmonicForce("engine", config["fig9"]["force_amplitude_n"], config["fig9"]["force_freq_hz"])
     settings = SpectrumSettings(duration_s=config["fig9"]["duration_s"])
     vapour_kPa = load_mount(REPO / config["mounts"]["fluid"]).vapour_pressure / 1e3
+    unbounded = _paper_reading_mounts(REPO)  # no gas by its reading (A27): the strict xfail above
     checked = 0
     for label, model in config["fig10"]["models"].items():
-        if model["mount"] not in ("fluid", "approximate"):
+        if model["mount"] not in ("fluid", "approximate") or model["mount"] in unbounded:
             continue
         variant = MountVariant(
             model.get("decoupler"), model.get("vacuum_stage", True), model.get("turbulent_track", True),
@@ -171,7 +212,7 @@ def test_every_fig10_model_of_the_pipeline_stays_above_the_vapour_pressure():
             checked += 1
         else:
             assert lowest < 0.0, label
-    assert checked >= 5
+    assert checked >= 4
 
 
 @pytest.mark.slow

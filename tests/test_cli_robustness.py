@@ -120,7 +120,9 @@ def test_a_mount_too_stiff_for_the_solver_is_refused_within_the_step_limit(tmp_p
     import time
 
     key = change.split(":")[0]
-    text, count = re.subn(rf"^{key}:.*$", change, FLUID_FILE.read_text(), flags=re.MULTILINE)
+    # Without the free gas (A24): its compliance in series would keep a 1e-16 m^5/N chamber soft.
+    source = FLUID_FILE.with_name("mount_D_fluid_unbounded.yaml")
+    text, count = re.subn(rf"^{key}:.*$", change, source.read_text(), flags=re.MULTILINE)
     assert count == 1
     mount = tmp_path / "stiff.yaml"
     mount.write_text(text)

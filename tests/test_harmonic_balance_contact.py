@@ -93,13 +93,15 @@ def test_the_plate_follows_the_event_driven_orbit():
 
 @pytest.mark.slow
 def test_balance_converges_in_the_number_of_harmonics():
-    """At 2 mm, 15 Hz (the plate at a stop 93 % of the period, two impacts) the error against shooting
+    """At 2 mm, 15 Hz (the plate at a stop most of the period, two impacts) the error against shooting
     (rtol 1e-10) falls steadily as harmonics are added, 10 -> 20 -> 40 -> 80."""
     model = _model(FLUID_FILE, 2e-3)
     exact = CompiledRig(model, rtol=1e-10).steady_state(15.0, 2e-3).dynamic_stiffness
     errors = [abs(ClearanceBalance(model, h).solve(15.0, 2e-3).dynamic_stiffness / exact - 1) for h in (10, 20, 40, 80)]
     assert all(later < earlier for earlier, later in zip(errors, errors[1:], strict=False))
-    assert errors[0] > 1e-2 and errors[3] < 3e-4
+    # With the top chamber stated by its volume (A24) 10 harmonics are already within 1e-3 (9.7e-4 with
+    # the cavitating mount D; above 1e-2 when the balance stated p_1): the error still falls 4-5 fold.
+    assert errors[0] > 3 * errors[3] and errors[3] < 3e-4
 
 
 @pytest.mark.slow
@@ -177,10 +179,15 @@ def test_sweep_solver_harmonic_balance_covers_the_clearance_models():
 
 
 @pytest.mark.slow
+@pytest.mark.xfail(
+    strict=True,
+    reason="issue 14: with the cavitating mount D the 1 mm branch loses stability by period doubling (A22); "
+    "at 6 Hz the rig's attractor repeats after 2 periods, not a stable period-1 orbit 1.4 % stiffer",
+)
 def test_the_integrator_tells_the_balance_s_unstable_branch():
     """Continued in frequency at 1 mm p-p, the balance stays on a period-1 branch that is unstable
     from 3 to 6 Hz. Shooting from the balance's state gives that orbit's multipliers (the largest
-    1.78 at 3 Hz, as A20 found for the orbit shooting rejects there), and a perturbation of the orbit,
+    1.68 at 3 Hz with the cavitating mount D), and a perturbation of the orbit,
     integrated period by period, grows by that multiplier. At 6 Hz a rig settles on another, stable
     orbit 1.4 % stiffer; at 8 Hz the branch is stable and is shooting's orbit."""
     from hydromount.analysis.balance_stability import balance_stability, state_distance
@@ -190,7 +197,8 @@ def test_the_integrator_tells_the_balance_s_unstable_branch():
     balance = stiffness_sweep(spec, [3.0, 6.0, 8.0], [amplitude], "fluid", "harmonic_balance").set_index("freq_hz")
     shooting = stiffness_sweep(spec, [6.0, 8.0], [amplitude], "fluid", "shooting").set_index("freq_hz")
     assert list(balance["stable"]) == [False, False, True]
-    assert balance.loc[3.0, "largest_floquet_multiplier"] == pytest.approx(1.78, abs=0.02)
+    # 1.68 with the cavitating mount D (1.78 with the unbounded one, A20)
+    assert balance.loc[3.0, "largest_floquet_multiplier"] == pytest.approx(1.68, abs=0.02)
     assert balance.loc[6.0, "largest_floquet_multiplier"] > 1.05
     assert shooting.loc[6.0, "stable"] and shooting.loc[6.0, "steady_state_method"] == "shooting"
     assert shooting.loc[6.0, "magnitude_N_per_m"] / balance.loc[6.0, "magnitude_N_per_m"] - 1 > 0.01

@@ -41,14 +41,21 @@ def test_the_approximate_model_takes_its_parameters_from_the_fluid_model(fluid):
     assert p.k_1 > 10 * p.k_2 and p.b_ie > p.b_de and p.m_ie > 100 * p.m_de
 
 
+def _k_1_at_rest(p) -> float:
+    """The top chamber's linear stiffness at rest [N/m]: the walls' k_1 in series with the free gas's
+    compliance there, V_g / (A_r^2 P) = gas_stroke / f1_gas_offset (A24; 0 without gas)."""
+    return 1.0 / (1.0 / p.k_1 + p.gas_stroke / p.f1_gas_offset)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("freq_hz", [3.0, 15.0, 40.0])
 def test_fixed_decoupler_at_tiny_amplitude_is_the_linear_mount(fluid, freq_hz):
-    """No vacuum stage, no turbulent loss, no decoupler: K* equals the linearised analytic K*."""
+    """No vacuum stage, no turbulent loss, no decoupler: K* equals the linearised analytic K* (the top
+    chamber's k_1 with the free gas in series, A24)."""
     model = FluidMountModel(fluid.model_copy(update={"decoupler": "fixed"}))
     result = run_rig(model, freq_hz, 1e-10, rtol=1e-9, tolerance=1e-8)
     p = effective_parameters(fluid)
-    expected = _linear_stiffness(freq_hz, p.k_r, p.b_r, p.k_1, p.k_2, p.b_ie, p.m_ie)
+    expected = _linear_stiffness(freq_hz, p.k_r, p.b_r, _k_1_at_rest(p), p.k_2, p.b_ie, p.m_ie)
     assert abs(result.dynamic_stiffness - expected) / abs(expected) < 1e-4
     assert result.switches_per_period == 0
 
@@ -65,7 +72,7 @@ def test_approximate_model_tends_to_the_quasi_linear_model_as_b_de_grows(freq_hz
         # 0.01 mm p-p keeps the top chamber out of its vacuum stage even at resonance: a linear limit.
         model = rig_model(spec.model_copy(update={"b_de_scale": scale}), 1e-5)
         p = model.p
-        expected = _linear_stiffness(freq_hz, p.k_r, p.b_r, p.k_1, p.k_2, p.b_ie, p.m_ie + p.m_de)
+        expected = _linear_stiffness(freq_hz, p.k_r, p.b_r, _k_1_at_rest(p), p.k_2, p.b_ie, p.m_ie + p.m_de)
         result = run_rig(model, freq_hz, 1e-5)
         errors.append(abs(result.dynamic_stiffness - expected) / abs(expected))
     assert errors[2] < 1e-3
