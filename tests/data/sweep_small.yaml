@@ -4,7 +4,9 @@ name: small
 vehicle: ../../params/vehicle_half.yaml
 mounts:
   fluid: ../../params/mount_D_fluid.yaml
-  approximate: ../../params/mount_D_approximate.yaml
+  # The describing-function reading: at point 7 (gap 0.7 mm, k_r 450 N/mm) the paper's reading fails in
+  # the vehicle's transmitted-force run (step size underflow at 1000 N); this fixture tests kill-and-resume.
+  approximate: ../../params/mount_D_approximate_describing_function.yaml
 sampling: grid
 parameters:
   mount.decoupler_gap: {values: [0.3 mm, 0.7 mm]}
