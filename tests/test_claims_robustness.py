@@ -23,6 +23,7 @@ from hydromount.sweeps.claims import (
     track_bore_interval_m,
 )
 from hydromount.sweeps.dag import read_sweep_dag
+from hydromount.sweeps.evaluate import result_row
 from hydromount.sweeps.robustness import (
     best_point,
     first_order_index,
@@ -181,18 +182,7 @@ def _constructed_table(sweep) -> pd.DataFrame:
         accepted = pid not in (2, 5)
 
         def row(output, quantity, value, unit="1", pid=pid):
-            rows.append(
-                {
-                    "point_id": pid,
-                    "output": output,
-                    "amplitude_pp_mm": np.nan,
-                    "freq_hz": np.nan,
-                    "mode": "",
-                    "quantity": quantity,
-                    "unit": unit,
-                    "value": value,
-                }
-            )
+            rows.append({"point_id": pid, **result_row(output, quantity, unit, value)})
 
         row("calibration", "accepted", float(accepted))
         row("calibration", "max_relative_error", 0.01 * (pid + 1))

@@ -28,24 +28,10 @@ class MountSubsystem(ABC):
 
 
 def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None, estimator=None) -> MountSubsystem:
-    """Build the mount sub-system that a validated mount spec describes.
-
-    Parameters
-    ----------
-    spec : MountSpec
-        From :func:`hydromount.load_mount`.
-    nominal_amplitude_pp_m : float, optional
-        Mount amplitude [m, peak-to-peak] at which an approximate model (Eqs. 7-12) evaluates its
-        constants (:func:`hydromount.mounts.rig_models.approximate_parameters`); ignored by the other mounts.
-    estimator : FluidEstimator, optional
-        The fluid model's quasi-linear estimate, which an approximate mount of the paper's reading needs
-        at a nominal amplitude (:func:`hydromount.analysis.approximate_estimate.mount_from_spec` passes it).
-
-    Returns
-    -------
-    MountSubsystem
-        What :func:`hydromount.assemble` plugs into the vehicle's mount slot.
-    """
+    """Build the mount sub-system that a validated mount spec describes: :func:`hydromount.mount_from_spec`
+    (whose docstring gives ``spec``, ``nominal_amplitude_pp_m`` and what it returns) with the fluid
+    model's quasi-linear estimate handed in as ``estimator``, which an approximate mount of the paper's
+    reading needs at a nominal amplitude (:func:`hydromount.mounts.rig_models.approximate_parameters`)."""
     from hydromount.mounts.nonlinear import ApproximateMount, FluidMount, HydraulicBushing
     from hydromount.mounts.quasi_linear import QuasiLinearMount
     from hydromount.mounts.rubber import RubberMount

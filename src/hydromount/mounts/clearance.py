@@ -97,7 +97,6 @@ class ClearanceModel(ABC):
         a mount that can exist keeps these above 0 (checked where the numbers are made)."""
         return None
 
-
     def gas_volumes(self, states: np.ndarray) -> np.ndarray | None:
         """The top chamber's free-gas volume [m^3] at each of ``states`` (samples, n_states); None for a
         model without free gas in its law."""

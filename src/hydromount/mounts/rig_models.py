@@ -106,24 +106,11 @@ def approximate_parameters(
 
 
 def rig_model(spec, amplitude_pp_m: float, estimator: FluidEstimator | None = None):
-    """The clearance model of a non-linear mount on the rig.
-
-    Parameters
-    ----------
-    spec : FluidMountSpec, ApproximateMountSpec or HydraulicBushingSpec
-        From :func:`hydromount.load_mount`.
-    amplitude_pp_m : float
-        Nominal amplitude X [m, peak-to-peak] at which an approximate model's constants are evaluated
-        (:func:`approximate_parameters`); the fluid model and the bushing ignore it.
-    estimator : FluidEstimator, optional
-        The quasi-linear estimate of a fluid model at X, which the quasi-linear-estimate reading needs
-        (:func:`hydromount.analysis.approximate_estimate.rig_model` passes it).
-
-    Returns
-    -------
-    ClearanceModel
-        What :func:`hydromount.steady_state` and the integrators take.
-    """
+    """The clearance model of a non-linear mount on the rig: :func:`hydromount.rig_model` (whose
+    docstring gives ``spec``, ``amplitude_pp_m`` and what it returns) with the fluid model's
+    quasi-linear estimate handed in as ``estimator`` ((fluid spec, X [m p-p]) -> fit), which the
+    paper's reading of an approximate mount needs at X > 0 (:func:`approximate_parameters`); the
+    mounts layer cannot run the rig itself."""
     if isinstance(spec, FluidMountSpec):
         return FluidMountModel(spec)
     if isinstance(spec, HydraulicBushingSpec):

@@ -26,13 +26,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import numpy as np
-
 from hydromount.paper import paper_results
 from hydromount.params import load_mount
 from hydromount.replication import ROW_BUILDERS
 from hydromount.studies.fluid_calibration import CALIBRATED, EFFECTIVE, calibrate, target_from_quasi_linear
 from hydromount.studies.nonlinear_mounts import stiffness_sweep, waveform_table
+from hydromount.sweeps.evaluate import result_row
 
 FLUID_DENSITY_KG_PER_M3 = 1050.0
 """Glycol-water (A11)."""
@@ -54,18 +53,6 @@ CALIBRATED_UNITS = {
     "k_r": "N/m",
     "b_r": "N*s/m",
 }
-
-
-def _row(output: str, quantity: str, unit: str, value: float) -> dict:
-    return {
-        "output": output,
-        "amplitude_pp_mm": np.nan,
-        "freq_hz": np.nan,
-        "mode": "",
-        "quantity": quantity,
-        "unit": unit,
-        "value": float(value),
-    }
 
 
 def start_at_piston_area(spec, base):
@@ -218,22 +205,25 @@ def claims_rows(spec, base_spec, settings, base_dir: Path, solver: str, log=None
     except Exception as exc:  # a sample the solvers cannot calibrate is a rejected sample, not a failed sweep
         if log is not None:
             log(f"calibration failed: {type(exc).__name__}: {exc}")
-        return [_row("calibration", "solver_failed", "1", 1), _row("calibration", "accepted", "1", 0)]
+        return [result_row("calibration", "solver_failed", "1", 1), result_row("calibration", "accepted", "1", 0)]
     fluid = result.spec
     checks = plausibility(fluid)
     plausible = all(checks["checks"].values())
     accepted = result.converged and plausible
     rows = [
-        _row("calibration", "converged", "1", result.converged),
-        _row("calibration", "iterations", "1", result.iterations),
-        _row("calibration", "max_relative_error", "1", result.max_relative_error),
-        *(_row("calibration", f"relative_error_{name}", "1", result.relative_error[name]) for name in EFFECTIVE),
-        _row("calibration", "top_chamber_stiffness", "N/m", checks["top_chamber_stiffness"]),
-        _row("calibration", "bottom_over_top_compliance", "1", checks["bottom_over_top_compliance"]),
-        _row("calibration", "track_bore_feasible", "1", checks["checks"]["track_bore_feasible"]),
-        _row("calibration", "plausible", "1", plausible),
-        _row("calibration", "accepted", "1", accepted),
-        *(_row("calibrated_parameter", name, CALIBRATED_UNITS[name], getattr(fluid, name)) for name in CALIBRATED),
+        result_row("calibration", "converged", "1", result.converged),
+        result_row("calibration", "iterations", "1", result.iterations),
+        result_row("calibration", "max_relative_error", "1", result.max_relative_error),
+        *(result_row("calibration", f"relative_error_{name}", "1", result.relative_error[name]) for name in EFFECTIVE),
+        result_row("calibration", "top_chamber_stiffness", "N/m", checks["top_chamber_stiffness"]),
+        result_row("calibration", "bottom_over_top_compliance", "1", checks["bottom_over_top_compliance"]),
+        result_row("calibration", "track_bore_feasible", "1", checks["checks"]["track_bore_feasible"]),
+        result_row("calibration", "plausible", "1", plausible),
+        result_row("calibration", "accepted", "1", accepted),
+        *(
+            result_row("calibrated_parameter", name, CALIBRATED_UNITS[name], getattr(fluid, name))
+            for name in CALIBRATED
+        ),
     ]
     if not accepted:
         return rows
@@ -248,10 +238,10 @@ def claims_rows(spec, base_spec, settings, base_dir: Path, solver: str, log=None
     except Exception as exc:  # counted as rejected, with the reason in the log
         if log is not None:
             log(f"rig or vehicle studies failed: {type(exc).__name__}: {exc}")
-        rows[-len(CALIBRATED) - 1] = _row("calibration", "accepted", "1", 0)
-        return [*rows, _row("calibration", "solver_failed", "1", 1)]
+        rows[-len(CALIBRATED) - 1] = result_row("calibration", "accepted", "1", 0)
+        return [*rows, result_row("calibration", "solver_failed", "1", 1)]
     paper = paper_results(base_dir / settings.paper_results)
     for quantity, unit, value, holds in claim_verdicts(paper, tables):
-        rows.append(_row("claim_value", quantity, unit, value))
-        rows.append(_row("claim_holds", quantity, "1", holds))
+        rows.append(result_row("claim_value", quantity, unit, value))
+        rows.append(result_row("claim_holds", quantity, "1", holds))
     return rows

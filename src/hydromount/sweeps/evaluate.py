@@ -33,7 +33,9 @@ from hydromount.studies.responses import SpectrumSettings
 from hydromount.sweeps.spec import ModesOutput, Outputs, TransmittedForceOutput
 
 
-def _row(output: str, quantity: str, unit: str, value: float, amplitude_pp_mm=np.nan, freq_hz=np.nan, mode=""):
+def result_row(output: str, quantity: str, unit: str, value: float, amplitude_pp_mm=np.nan, freq_hz=np.nan, mode=""):
+    """One row of a sweep point's tidy result table (the columns every output writes; the point's id is
+    added by the chunk runner)."""
     return {
         "output": output,
         "amplitude_pp_mm": amplitude_pp_mm,
@@ -59,14 +61,14 @@ def dynamic_stiffness_rows(spec, amplitudes_pp_mm, freqs_hz, solver: str) -> lis
         table = stiffness_sweep(spec, freqs, [a * 1e-3 for a in amplitudes_pp_mm], spec.name, solver)
         for r in table.itertuples():
             at = {"amplitude_pp_mm": r.amplitude_pp_mm, "freq_hz": r.freq_hz}
-            rows.append(_row("dynamic_stiffness", "magnitude", "N/m", r.magnitude_N_per_m, **at))
-            rows.append(_row("dynamic_stiffness", "loss_angle", "deg", r.loss_angle_deg, **at))
+            rows.append(result_row("dynamic_stiffness", "magnitude", "N/m", r.magnitude_N_per_m, **at))
+            rows.append(result_row("dynamic_stiffness", "loss_angle", "deg", r.loss_angle_deg, **at))
         return rows
     k = blocked_dynamic_stiffness(mount_from_spec(spec), freqs).transmitted
     for amplitude in amplitudes_pp_mm:  # a linear mount's K* does not depend on the amplitude
         for f, value in zip(freqs, k, strict=True):
-            rows.append(_row("dynamic_stiffness", "magnitude", "N/m", abs(value), amplitude, f))
-            rows.append(_row("dynamic_stiffness", "loss_angle", "deg", np.degrees(np.angle(value)), amplitude, f))
+            rows.append(result_row("dynamic_stiffness", "magnitude", "N/m", abs(value), amplitude, f))
+            rows.append(result_row("dynamic_stiffness", "loss_angle", "deg", np.degrees(np.angle(value)), amplitude, f))
     return rows
 
 
@@ -98,7 +100,7 @@ def modes_rows(vehicle, spec, output: ModesOutput, rig_rows: list[dict] | None =
     mount = mount_from_spec(spec)
     if _nonlinear(spec) and output.network == "quasi_linear_estimate":
         mount, misfit = _estimated_mount(rig_rows or [], output.amplitude_pp_mm)
-        rows.append(_row("modes", "estimate_rms_misfit", "1", misfit, amplitude_pp_mm=output.amplitude_pp_mm))
+        rows.append(result_row("modes", "estimate_rms_misfit", "1", misfit, amplitude_pp_mm=output.amplitude_pp_mm))
     elif _nonlinear(spec):
         options = {}
         if output.amplitude_pp_mm is not None:
@@ -108,10 +110,10 @@ def modes_rows(vehicle, spec, output: ModesOutput, rig_rows: list[dict] | None =
     modal, labels = labelled_modes(network)
     engine = network.index(vehicle.mount_slot.engine)
     for mode, label in zip(modal.modes, labels, strict=True):
-        rows.append(_row("modes", "natural_frequency", "Hz", mode.freq_hz, mode=label))
-        rows.append(_row("modes", "damping_ratio", "%", mode.zeta_pct, mode=label))
+        rows.append(result_row("modes", "natural_frequency", "Hz", mode.freq_hz, mode=label))
+        rows.append(result_row("modes", "damping_ratio", "%", mode.zeta_pct, mode=label))
         share = kinetic_energy_fractions(network, mode)[engine]
-        rows.append(_row("modes", "engine_energy_share", "1", share, mode=label))
+        rows.append(result_row("modes", "engine_energy_share", "1", share, mode=label))
     return rows
 
 
@@ -141,8 +143,8 @@ def transmitted_force_rows(vehicle, spec, output: TransmittedForceOutput) -> lis
     tail = response.transmitted_force_N[-count:]
     fundamental = abs(np.fft.rfft(tail)[output.periods]) * 2 / count
     return [
-        _row("transmitted_force", "peak", "N", np.max(np.abs(tail)), freq_hz=output.freq_hz),
-        _row("transmitted_force", "fundamental", "N", fundamental, freq_hz=output.freq_hz),
+        result_row("transmitted_force", "peak", "N", np.max(np.abs(tail)), freq_hz=output.freq_hz),
+        result_row("transmitted_force", "fundamental", "N", fundamental, freq_hz=output.freq_hz),
     ]
 
 
