@@ -13,11 +13,12 @@
   the rubber-mount pitch peak is at the modal 15.26 Hz (Table 3: 15.3); it is within tolerance only
   because "around" is held to 1 Hz (the text calls the same resonance "around 15 Hz" for Fig. 9)
 "Fig. 4(a) quasi-linear vs direct inversion: largest level difference": >-
-  not replicated: the two methods differ by up to 14 dB near the out-of-phase coupled mode (16.7 Hz), where
-  the inertia of m_ie, which direct inversion leaves out (F_T ~= F), matters most; minor elsewhere
+  not replicated: the two methods differ by up to 14 dB between the vehicle pitch and the out-of-phase
+  coupled mode (15.2 Hz; 12.8 dB at the out-of-phase mode, 16.6 Hz), where the inertia of m_ie, which
+  direct inversion leaves out (F_T ~= F), matters most; minor elsewhere
   (paper_notes.md, A8)
 "Fig. 4(b) quasi-linear vs direct inversion: largest level difference": >-
-  not replicated: up to 12 dB near the out-of-phase coupled mode (16.5 Hz); see the Fig. 4(a) row
+  not replicated: up to 10 dB near the out-of-phase coupled mode (16.4 Hz); see the Fig. 4(a) row
   (paper_notes.md, A8)
 "Fig. 8 approximate (paper's reading) vs fluid model: largest relative |K*| difference on the grid": >-
   not replicated: with k_1, b_ie, m_ie from the fluid model's quasi-linear estimate at each X (the paper's
