@@ -20,13 +20,13 @@
   not replicated: up to 12 dB near the out-of-phase coupled mode (16.5 Hz); see the Fig. 4(a) row
   (paper_notes.md, A8)
 "Fig. 8 approximate (paper's reading) vs fluid model: largest relative |K*| difference on the grid": >-
-  not replicated: with k_1, b_ie, m_ie from the fluid model's quasi-linear estimate at each X (the paper's
-  reading) within 10 % and 5 deg at 42.0 % of the grid, up to 63.7 % apart (0.5 mm, 21 Hz); 23.6 % at 2 mm,
-  16.2 % at 3 mm. The estimate already holds the fluid model's free-plate phases, which the approximate
+  not replicated: with k_1, b_ie, m_ie inherited from the fluid model's quasi-linear estimate at each X (the
+  paper's reading; k_1 the top chamber walls', with the fluid model's free gas) within 10 % and 5 deg at 58.4 %
+  of the grid, up to 63.7 % apart (0.5 mm, 21 Hz); 18.1 % at 2 mm, 9.6 % at 3 mm. The estimate already holds the fluid model's free-plate phases, which the approximate
   model's own free plate adds again, most at 0.5-1 mm. The other readings: the describing-function b_ie
   53.7 % (3 mm, 7 Hz), the fluid R_i(q) law 0.04 % (their rows; paper_notes.md, A16, A27)
 "Fig. 8 approximate (paper's reading) vs fluid model: largest loss-angle difference on the grid": >-
-  not replicated: up to 52.9 deg (0.5 mm p-p, 16 Hz); 11.4 deg at 2 mm, 8.8 deg at 3 mm, for the reason of
+  not replicated: up to 52.9 deg (0.5 mm p-p, 16 Hz); 6.8 deg at 2 mm, 5.0 deg at 3 mm, for the reason of
   the |K*| row. The describing-function b_ie gives 18.3 deg, the fluid R_i(q) law 0.03 deg (paper_notes.md, A27)
 "Fig. 8 approximate model with a describing-function b_ie vs fluid model: largest relative |K*| difference": >-
   not replicated, in a reading that is not the paper's (Table 5, b_ie at the track's resonance flow;
@@ -37,15 +37,15 @@
 "Fig. 8 approximate model with a describing-function b_ie vs fluid model: largest loss-angle difference": >-
   not replicated, in a reading that is not the paper's: up to 18.3 deg (0.5 mm p-p, 16 Hz), for the reason of its |K*| row (paper_notes.md, A16)
 "Fig. 7 share of the period with the decoupler closed: approximate minus fluid": >-
-  not replicated with the paper's reading of the approximate model (constants from the quasi-linear estimate
-  at 1 mm): closed 0.457 of the period against the cavitating fluid model's 0.289 over its 40 periods (it
-  repeats within none); with the describing-function reading 0.072 apart, inside the threshold
+  not replicated with the paper's reading of the approximate model (constants inherited from the quasi-linear
+  estimate at 1 mm): closed 0.408 of the period against the cavitating fluid model's 0.289 over its 40 periods
+  (it repeats within none); with the describing-function reading 0.072 apart, inside the threshold
   (tests/test_fig7_repeat_cycle.py; paper_notes.md, A27)
 "Fig. 7(b) approximate model: roughness of F2 relative to F1": >-
-  not replicated with the paper's reading (0.515, just above 0.5): with one constant k_1 the top chamber's
-  F_1 no longer flattens in the vacuum stage, so F2 is not much smoother than F1; with the
-  describing-function reading, whose top chamber keeps the vacuum stage, the row held (0.36 on the
-  cavitating mount D before the two branches of issue 14 merged; paper_notes.md, A27)
+  replicated with the paper's reading since its top chamber's walls carry the fluid model's free gas
+  (0.473): the walls' k_1 at 1 mm is stiffer than the estimate's (544 against 460 N/mm), so F_1's spikes
+  while coupled are sharper; the chamber does not reach the gas's range here (75.7 kPa absolute at its
+  lowest). With the estimate's k_1 and no gas it was 0.515, just above 0.5 (paper_notes.md, A27)
 "Fig. 10 slopes of the acceleration spectra: largest difference, fluid (fixed decoupler) vs quasi-linear": >-
   not replicated over 1-50 Hz (50 dB/decade apart): below the 2nd harmonic (1-18 Hz) the slopes agree
   within 3.5 dB/decade at every mass, but above 20 Hz the fluid model's floor between the harmonic lines

@@ -6,7 +6,8 @@ less the vapour pressure). Checked here, on mount D recalibrated with 0.01 cm^3 
 (params/mount_D_fluid.yaml, the pipeline's mount D): the law's integrals against its compliance, that the
 recalibration gives back mount D, the bound on the rig by two independent methods at the grid's
 hardest points (and that without the gas the same points fall below absolute vacuum, so the bound
-is the gas's doing), both decouplers over the whole Fig. 8 grid, and that the pipeline's tables
+is the gas's doing), both decouplers and the paper's reading of the approximate model (its walls'
+k_1 with the gas, paper_notes.md A27) over the whole Fig. 8 grid, and that the pipeline's tables
 report the lowest pressure of every non-linear point.
 """
 
@@ -104,16 +105,23 @@ def test_the_approximate_model_keeps_the_bound(amplitude_pp_m, freq_hz):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("decoupler", ["free", "fixed"])
+@pytest.mark.parametrize("decoupler", ["free", "fixed", "paper's reading"])
 def test_both_decouplers_stay_above_the_vapour_pressure_over_the_fig8_grid(decoupler):
     """The Fig. 8 grid of the configuration, every amplitude and frequency (shooting, each steady
-    state's record)."""
+    state's record): the fluid model with either decoupler, and the paper's reading of the approximate
+    model (its top chamber the walls' k_1 with the fluid model's gas, A27; 2.43 kPa absolute at its
+    lowest, 3 mm p-p), the table the pipeline's Fig. 8 rule writes for it."""
     grid = read_yaml_mapping(REPO / "config" / "config.yaml")["fig8"]
-    spec = load_mount(FLUID).model_copy(update={"decoupler": decoupler})
+    fluid = load_mount(FLUID)
+    if decoupler == "paper's reading":
+        spec = load_mount(PARAMS / "mount_D_approximate.yaml")
+        assert spec.track_resistance == "quasi_linear_estimate" and spec.fluid == fluid
+    else:
+        spec = fluid.model_copy(update={"decoupler": decoupler})
     freq_hz = frequency_grid(grid["freq_min_hz"], grid["freq_max_hz"], grid["freq_step_hz"])
     table = stiffness_sweep(spec, freq_hz, [a * 1e-3 for a in grid["amplitudes_pp_mm"]], "fluid_fixed")
     assert len(table) == len(freq_hz) * len(grid["amplitudes_pp_mm"])
-    assert table["lowest_absolute_pressure_kPa"].min() >= spec.vapour_pressure / 1e3
+    assert table["lowest_absolute_pressure_kPa"].min() >= fluid.vapour_pressure / 1e3
 
 
 def _paper_reading_mounts(root) -> list[str]:
@@ -130,14 +138,11 @@ def _paper_reading_mounts(root) -> list[str]:
 
 @pytest.mark.pipeline
 @pytest.mark.xdist_group("pipeline")
-@pytest.mark.xfail(
-    strict=True,
-    reason="issue 14: the paper's reading of the approximate model has no pressure bound (one constant k_1, "
-    "no gas, A27): -112.8 kPa absolute on the Fig. 8 grid, -406 kPa in Fig. 10",
-)
 def test_the_paper_reading_of_the_approximate_model_stays_above_the_vapour_pressure(built):
-    """Not yet: the paper's reading on the rig (Fig. 8) and in the vehicle (Fig. 10) at or above the
-    vapour pressure, as every other model with the gas is."""
+    """The paper's reading on the rig (Fig. 8) and in the vehicle (Fig. 10) at or above the vapour
+    pressure, as every other model with the gas is: its top chamber is the walls' k_1 with the fluid
+    model's free gas (A27). Before, one constant k_1 without the gas reached -112.8 kPa absolute on the
+    Fig. 8 grid and -406 kPa in Fig. 10; now 2.43 and 2.31 kPa."""
     vapour_kPa = load_mount(built / "params" / "mount_D_fluid.yaml").vapour_pressure / 1e3
     unbounded = _paper_reading_mounts(built)
     assert unbounded
@@ -153,8 +158,8 @@ def test_the_paper_reading_of_the_approximate_model_stays_above_the_vapour_press
 @pytest.mark.xdist_group("pipeline")
 def test_the_pipeline_tables_report_the_lowest_pressure(built):
     """Every point of the Fig. 8 table and every non-linear model of Fig. 10 reports the lowest
-    absolute pressure of its chambers, the linear model none. (The pipeline's mount D has no gas yet,
-    so these values are what tells how far below vacuum it goes, A24.)"""
+    absolute pressure of its chambers, the linear model none; with the gas it is at or above the
+    vapour pressure, without it (the attribution's models) below absolute vacuum (A24)."""
     fig8 = pd.read_csv(built / "results" / "fig8_dynamic_stiffness.csv")
     assert fig8["lowest_absolute_pressure_kPa"].notna().all()
     fig10 = pd.read_csv(built / "results" / "fig10_harmonics.csv")
@@ -165,18 +170,12 @@ def test_the_pipeline_tables_report_the_lowest_pressure(built):
     assert lowest[linear].isna().all()
     assert lowest.drop(linear).notna().all()
     # the pipeline's mount D is the cavitating one: at or above its vapour pressure at every Fig. 8
-    # point and in every Fig. 10 model that keeps the gas (those without it are the attribution's)
+    # point and in every Fig. 10 model that keeps the gas (those without it are the attribution's),
+    # the paper's reading of the approximate model included (its walls' k_1 with the gas, A27)
     vapour_kPa = load_mount(built / "params" / "mount_D_fluid.yaml").vapour_pressure / 1e3
-    # except the paper's reading of the approximate model, whose top chamber is one constant k_1 without
-    # the gas (A27): the strict xfail below
-    unbounded = _paper_reading_mounts(built)
-    assert fig8.loc[~fig8["model"].isin(unbounded), "lowest_absolute_pressure_kPa"].min() >= vapour_kPa
-    gassy = [
-        label
-        for label, model in models.items()
-        if label not in linear and model.get("cavitation", True) and model["mount"] not in unbounded
-    ]
-    assert len(gassy) >= 3 and (lowest[gassy] >= vapour_kPa).all()
+    assert fig8["lowest_absolute_pressure_kPa"].min() >= vapour_kPa
+    gassy = [label for label, model in models.items() if label not in linear and model.get("cavitation", True)]
+    assert len(gassy) >= 4 and (lowest[gassy] >= vapour_kPa).all()
     largest = fig10.groupby("model")["largest_gas_volume_cm3"].max()
     assert (largest[gassy] > 0).all() and (largest.drop(linear).drop(gassy) == 0).all()
 
@@ -195,10 +194,10 @@ def test_every_fig10_model_of_the_pipeline_stays_above_the_vapour_pressure():
     force = HarmonicForce("engine", config["fig9"]["force_amplitude_n"], config["fig9"]["force_freq_hz"])
     settings = SpectrumSettings(duration_s=config["fig9"]["duration_s"])
     vapour_kPa = load_mount(REPO / config["mounts"]["fluid"]).vapour_pressure / 1e3
-    unbounded = _paper_reading_mounts(REPO)  # no gas by its reading (A27): the strict xfail above
+    assert _paper_reading_mounts(REPO)  # among them the paper's reading of the approximate model (A27)
     checked = 0
     for label, model in config["fig10"]["models"].items():
-        if model["mount"] not in ("fluid", "approximate") or model["mount"] in unbounded:
+        if model["mount"] not in ("fluid", "approximate"):
             continue
         variant = MountVariant(
             model.get("decoupler"), model.get("vacuum_stage", True), model.get("turbulent_track", True),
@@ -212,7 +211,7 @@ def test_every_fig10_model_of_the_pipeline_stays_above_the_vapour_pressure():
             checked += 1
         else:
             assert lowest < 0.0, label
-    assert checked >= 4
+    assert checked >= 5
 
 
 @pytest.mark.slow

@@ -29,10 +29,11 @@ def _closed_shares(mount_file, freq_hz, amplitude_pp_m):
 def test_fig7_closed_share_over_the_whole_repeat_cycle():
     """The cavitating fluid model's steady state (mount D, paper_notes.md A24) does not repeat within
     40 periods; over the 40 it is closed 0.289 of the time (its periods 0.24-0.34). The approximate
-    model in the paper's reading (constants from the fluid model's quasi-linear estimate at 1 mm,
-    paper_notes.md A27) is closed 0.457: 0.168 apart, outside the claim's threshold
-    (data/paper_results.yaml); with Table 5 and a describing-function b_ie it is closed 0.361, 0.072
-    apart, inside it."""
+    model in the paper's reading (constants inherited from the fluid model's quasi-linear estimate at
+    1 mm, the walls' k_1 with the gas, paper_notes.md A27) is closed 0.408: 0.119 apart, outside the
+    claim's threshold (data/paper_results.yaml; 0.457 and 0.168 when its top chamber was the estimate's
+    k_1 without the gas); with Table 5 and a describing-function b_ie it is closed 0.361, 0.072 apart,
+    inside it."""
     config = read_yaml_mapping(REPO / "config" / "config.yaml")["fig7"]
     freq_hz, amplitude_pp_m = config["freq_hz"], config["amplitude_pp_mm"] * 1e-3
     claims = read_yaml_mapping(REPO / "data" / "paper_results.yaml")["fig7_waveforms"]["claims"]
@@ -43,4 +44,4 @@ def test_fig7_closed_share_over_the_whole_repeat_cycle():
     assert len(fluid_periods) > 1 and np.ptp(fluid_periods) > 0.05  # the periods do differ
     assert abs(fluid - describing) < threshold < abs(fluid - paper)
     assert abs(fluid - describing) == pytest.approx(0.072, abs=0.002)
-    assert abs(fluid - paper) == pytest.approx(0.168, abs=0.002)
+    assert abs(fluid - paper) == pytest.approx(0.119, abs=0.002)

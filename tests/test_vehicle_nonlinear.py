@@ -135,15 +135,19 @@ def test_linear_laws_give_the_linearised_vehicle_at_full_force():
 
 
 @pytest.mark.parametrize(
-    ("mount_file", "variant"), [(FLUID_FILE, FIXED), (FLUID_FILE, MountVariant()), (APPROXIMATE_FILE, MountVariant())]
+    ("mount_file", "variant", "rtol"),
+    [(FLUID_FILE, FIXED, 1e-9), (FLUID_FILE, MountVariant(), 1e-9), (APPROXIMATE_FILE, MountVariant(), 1e-10)],
 )
-def test_energy_balance_closes_over_the_record(mount_file, variant):
+def test_energy_balance_closes_over_the_record(mount_file, variant, rtol):
     """Engine work = change of stored energy (vehicle and mount, the vacuum stage's non-quadratic
     chamber and the fluid columns' kinetic energy included) + dissipation (vehicle, rubber, track,
-    decoupler) + impact losses, from the start to every sample of the record."""
+    decoupler) + impact losses, from the start to every sample of the record. The paper's reading of
+    the approximate model, whose top chamber cavitates into its free gas at this force (paper_notes.md,
+    A27), is integrated at rtol 1e-10: the balance's error is the integrator's near the cavitation
+    floor (A20), not the accounting's: 1.2e-6 at rtol 1e-9, 1.3e-7 at 1e-10, 2e-8 at 1e-11."""
     force = _force()
     network = build_vehicle(VEHICLE_FILE, mount_file, force, variant)
-    response = time_response(network, force, np.arange(600) / 200.0, rtol=1e-9)
+    response = time_response(network, force, np.arange(600) / 200.0, rtol=rtol)
     # checked at every sample, against the larger of the work and the largest stored energy
     assert response.energy_balance_error < 1e-6
     if mount_file == FLUID_FILE:  # the record does go through the vacuum stage's non-quadratic energy

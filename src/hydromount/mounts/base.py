@@ -29,9 +29,10 @@ class MountSubsystem(ABC):
 
 def mount_from_spec(spec, nominal_amplitude_pp_m: float | None = None, estimator=None) -> MountSubsystem:
     """Build the mount sub-system that a validated mount spec describes: :func:`hydromount.mount_from_spec`
-    (whose docstring gives ``spec``, ``nominal_amplitude_pp_m`` and what it returns) with the fluid
-    model's quasi-linear estimate handed in as ``estimator``, which an approximate mount of the paper's
-    reading needs at a nominal amplitude (:func:`hydromount.mounts.rig_models.approximate_parameters`)."""
+    (whose docstring gives ``spec``, ``nominal_amplitude_pp_m`` and what it returns) with the paper's
+    reading's constants from the fluid model's quasi-linear estimate handed in as ``estimator``, which an
+    approximate mount of that reading needs at a nominal amplitude
+    (:func:`hydromount.mounts.rig_models.approximate_parameters`)."""
     from hydromount.mounts.nonlinear import ApproximateMount, FluidMount, HydraulicBushing
     from hydromount.mounts.quasi_linear import QuasiLinearMount
     from hydromount.mounts.rubber import RubberMount

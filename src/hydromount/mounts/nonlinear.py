@@ -42,7 +42,7 @@ from hydromount.mounts.approximate import (
 from hydromount.mounts.base import MountSubsystem
 from hydromount.mounts.bushing import HydraulicBushingModel
 from hydromount.mounts.fluid import FluidMountModel
-from hydromount.mounts.rig_models import FluidEstimator, approximate_parameters
+from hydromount.mounts.rig_models import FluidEstimator, approximate_parameters, linear_parameters
 from hydromount.network import ClearanceElement, MountContribution, Node, VoigtElement
 from hydromount.params import GROUND, MOUNT_NODE_NAMES, ApproximateMountSpec
 
@@ -142,11 +142,12 @@ class FluidMount(_ClearanceMount):
 
 class ApproximateMount(_ClearanceMount):
     """The approximate clearance model, Fig. 1(e), Eqs. (7)-(12), with m_r on the engine like the fluid
-    model. Its constants (the paper's reading: k_1, b_ie, m_ie of the fluid model's quasi-linear
-    estimate; or a describing-function b_ie) are evaluated at the nominal mount amplitude X [m, p-p]
-    (paper_notes.md, A13, A27): in the vehicle that is the mount's deflection, which
-    :func:`hydromount.studies.vehicle_spectra.nominal_mount_amplitude_pp_m` estimates. Without one,
-    the constants are Table 5's laminar ones (X -> 0), the limit the linearisation uses."""
+    model. Its constants (the paper's reading: k_1, b_ie, m_ie inherited from the fluid model's
+    quasi-linear estimate, k_1 the walls' with the free gas; or a describing-function b_ie) are evaluated
+    at the nominal mount amplitude X [m, p-p] (paper_notes.md, A13, A27): in the vehicle that is the
+    mount's deflection, which :func:`hydromount.studies.vehicle_spectra.nominal_mount_amplitude_pp_m`
+    estimates. Without one, the constants are Table 5's laminar ones (X -> 0), the limit the
+    linearisation uses."""
 
     kind = "approximate"
     figure = "1(e)"
@@ -178,8 +179,10 @@ class ApproximateMount(_ClearanceMount):
     def linearised_contribution(
         self, engine: Node, body: Node, coupled: bool = False, amplitude_pp_m: float = 0.0
     ) -> MountContribution:
-        """As for the fluid mount; ``amplitude_pp_m`` evaluates b_ie there (0: laminar)."""
-        p = self.effective_parameters(amplitude_pp_m)
+        """As for the fluid mount; ``amplitude_pp_m`` evaluates the constants there (0: laminar; the
+        paper's reading: the quasi-linear estimate at X, which its walls and gas stand for,
+        :func:`hydromount.mounts.rig_models.linear_parameters`)."""
+        p = linear_parameters(self.spec, amplitude_pp_m, self.estimator)
         linear = _linear_fluid_columns(engine, body, p, fixed=coupled, decoupler_inertia_on_track=False)
         return MountContribution(linear.nodes, (_rubber_mass(engine, self.rubber_mass_kg), *linear.elements))
 
