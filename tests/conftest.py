@@ -108,3 +108,27 @@ def quasi_linear_table_mount(directory: Path) -> Path:
     mount_file = directory / "di.yaml"
     mount_file.write_text(f"type: dynamic_stiffness_table\nname: D\ntable: {table.name}\namplitude_pp: 2 mm\n")
     return mount_file
+
+
+FIG7_REFERENCE_GROUP = "fig7_fluid_reference"
+"""The xdist group of the tests that take :func:`fig7_fluid_reference`: one worker computes it once."""
+
+
+@pytest.fixture(scope="session")
+def fig7_fluid_reference():
+    """(model, RigResult): mount D's fluid model (params/mount_D_fluid.yaml) at Fig. 7's point
+    (config fig7: 5 Hz, 1 mm p-p) by the reference (Radau from rest, waiting; 512 samples a period).
+    The cavitating mount's orbit there repeats within no 8 periods, so the reference waits its whole
+    150 periods and averages 40: minutes of one core. Three tests need exactly this run (the energy
+    balance, the tolerance convergence, Fig. 7's fast-vs-reference waveforms); each marked with
+    ``pytest.mark.xdist_group(FIG7_REFERENCE_GROUP)`` so that one worker makes it once."""
+    import yaml
+
+    from hydromount.mounts.rig_models import rig_model
+    from hydromount.params import load_mount
+    from hydromount.studies.nonlinear_mounts import steady_waveform
+
+    point = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["fig7"]
+    amplitude_pp_m = point["amplitude_pp_mm"] * 1e-3
+    model = rig_model(load_mount(PARAMS / "mount_D_fluid.yaml"), amplitude_pp_m)
+    return model, steady_waveform(model, point["freq_hz"], amplitude_pp_m, "reference")

@@ -445,11 +445,18 @@ def test_bench_prints_ratios_and_deviations_on_a_small_grid(tmp_path, capsys):
     """The benchmark's output, not its timings (never asserted): per model and solver the seconds per
     point, the ratio to the reference and the deviation from it, which must be within the 0.5 %."""
     import pandas as pd
+    import yaml
 
     out = tmp_path / "bench.csv"
-    arguments = ["bench", "--config", str(REPO / "config" / "config.yaml"), "--amplitude-pp-mm", "2"]
+    # Two frequencies of the pipeline's grid, 20 and 40 Hz: the reference from rest at 1 Hz alone took
+    # most of this test's minutes (a 1 s period of the stiff decoupler mode), and says nothing more here.
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    config["fig8"].update(freq_min_hz=20.0, freq_max_hz=40.0)
+    config["mounts"] = {kind: str(REPO / path) for kind, path in config["mounts"].items()}
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    arguments = ["bench", "--config", str(tmp_path / "config.yaml"), "--amplitude-pp-mm", "2"]
     sizes = ["--scaling-points", "5", "--scaling-points", "20"]  # the default 50, 200 and 800 cost 1050 points
-    assert main([*arguments, "--freq-step-hz", "24.5", *sizes, "--out", str(out)]) == 0
+    assert main([*arguments, "--freq-step-hz", "20", *sizes, "--out", str(out)]) == 0
     printed = capsys.readouterr().out
     assert "ratio_to_reference" in printed and "times faster than the reference per point" in printed
     table = pd.read_csv(out)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import PARAMS, VEHICLE_FILE
+from conftest import FIG7_REFERENCE_GROUP, PARAMS, VEHICLE_FILE
 
 from hydromount.analysis import compiled as cc
 from hydromount.analysis.hybrid import FREE, LOWER, UPPER, simulate
@@ -325,18 +325,21 @@ def test_the_balances_limit_blas_to_one_thread():
     [
         pytest.param(
             FLUID_FILE,
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="issue 14: with the cavitating mount D Fig. 7's point (5 Hz, 1 mm p-p) repeats within 40 "
-                "periods in neither method (compiled waiting, Radau), so the two records are not the same samples "
-                "of one cycle; their K* are 9e-5 apart. A test of a non-repeating attractor by its statistics is "
-                "not written yet",
-            ),
+            marks=[
+                pytest.mark.xdist_group(FIG7_REFERENCE_GROUP),
+                pytest.mark.xfail(
+                    strict=True,
+                    reason="issue 14: with the cavitating mount D Fig. 7's point (5 Hz, 1 mm p-p) repeats within 40 "
+                    "periods in neither method (compiled waiting, Radau), so the two records are not the same samples "
+                    "of one cycle; their K* are 9e-5 apart. A test of a non-repeating attractor by its statistics is "
+                    "not written yet",
+                ),
+            ],
         ),
         APPROXIMATE_FILE,
     ],
 )
-def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
+def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(request, mount_file):
     """Fig. 7's point (5 Hz, 1 mm p-p): every waveform the figure shows, from the compiled path's
     steady state (Newton shooting; for the fluid model, whose steady state there repeats only after 8
     periods, the compiled integrator waiting for it), equals the one from the reference (Radau,
@@ -345,13 +348,16 @@ def test_fig7_waveforms_by_shooting_are_the_reference_waveforms(mount_file):
     import yaml
     from conftest import REPO
 
-    from hydromount.studies.nonlinear_mounts import waveform_table
+    from hydromount.studies.nonlinear_mounts import waveform_frame, waveform_table
 
     point = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["fig7"]
     spec = load_mount(mount_file)
     amplitude_pp_m = point["amplitude_pp_mm"] * 1e-3
     fast = waveform_table(spec, point["freq_hz"], amplitude_pp_m, "m", solver="shooting")
-    reference = waveform_table(spec, point["freq_hz"], amplitude_pp_m, "m", solver="reference")
+    if mount_file == FLUID_FILE:  # the shared reference run (conftest's fig7_fluid_reference): the same call
+        reference = waveform_frame(*request.getfixturevalue("fig7_fluid_reference"), "m")
+    else:
+        reference = waveform_table(spec, point["freq_hz"], amplitude_pp_m, "m", solver="reference")
     assert len(fast) == len(reference) and list(fast["quantity"]) == list(reference["quantity"])
     for quantity, ref in reference.groupby("quantity"):
         found = fast.loc[ref.index, "value"].to_numpy()

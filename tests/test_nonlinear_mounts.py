@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import PARAMS
+from conftest import FIG7_REFERENCE_GROUP, PARAMS
 
 from hydromount.analysis.hybrid import STOPS, SwitchingError, simulate
 from hydromount.analysis.rig import run_rig
@@ -80,15 +80,20 @@ def test_approximate_model_tends_to_the_quasi_linear_model_as_b_de_grows(freq_hz
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("which", ["fluid", "approximate"])
-def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(fluid, which):
+@pytest.mark.parametrize(
+    "which", [pytest.param("fluid", marks=pytest.mark.xdist_group(FIG7_REFERENCE_GROUP)), "approximate"]
+)
+def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(request, which):
     """Input work = dissipation + impact losses to 1e-3, at 5 Hz, 1 mm p-p (the decoupler switches);
-    while the decoupler sits at a stop, the contact force presses it into the stop."""
+    while the decoupler sits at a stop, the contact force presses it into the stop (the fluid model:
+    the shared reference run of conftest's fig7_fluid_reference, at that point)."""
     from hydromount.mounts.rig_models import rig_model
 
-    spec = fluid if which == "fluid" else load_mount(APPROXIMATE_FILE)
-    model = rig_model(spec, 1e-3)
-    result = run_rig(model, 5.0, 1e-3)
+    if which == "fluid":
+        model, result = request.getfixturevalue("fig7_fluid_reference")
+    else:
+        model = rig_model(load_mount(APPROXIMATE_FILE), 1e-3)
+        result = run_rig(model, 5.0, 1e-3)
     assert result.switches_per_period >= 2
     assert abs(result.energy_balance_error) < 1e-3
     force_scale = np.abs(result.transmitted_force_N).max()
@@ -100,18 +105,27 @@ def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(fluid, wh
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("which", ["fluid", "approximate"])
-def test_dynamic_stiffness_is_converged(fluid, which):
+@pytest.mark.parametrize(
+    "which", [pytest.param("fluid", marks=pytest.mark.xdist_group(FIG7_REFERENCE_GROUP)), "approximate"]
+)
+def test_dynamic_stiffness_is_converged(request, fluid, which):
     """Tightening the integration tolerance and the periodicity tolerance tenfold changes |K*| and
-    the loss angle by less than 0.1 % (of |K*|) at switching points."""
+    the loss angle by less than 0.1 % (of |K*|) at switching points. The tight run starts from the
+    default run's last state (its own periodicity test then decides when it is steady: the tolerance,
+    not the start, is what is varied); the fluid model's default run at 5 Hz, 1 mm p-p is the shared
+    reference of conftest's fig7_fluid_reference (512 samples a period, as both runs here)."""
     from hydromount.mounts.rig_models import rig_model
 
     spec = fluid if which == "fluid" else load_mount(APPROXIMATE_FILE)
     for freq_hz, amplitude in ((5.0, 1e-3), (15.0, 3e-3)):
-        model = rig_model(spec, amplitude)
-        default = run_rig(model, freq_hz, amplitude).dynamic_stiffness
-        tight = run_rig(model, freq_hz, amplitude, rtol=1e-8, tolerance=1e-6).dynamic_stiffness
-        assert abs(default - tight) / abs(tight) < 1e-3
+        if which == "fluid" and (freq_hz, amplitude) == (5.0, 1e-3):
+            model, default = request.getfixturevalue("fig7_fluid_reference")
+        else:
+            model = rig_model(spec, amplitude)
+            default = run_rig(model, freq_hz, amplitude, samples_per_period=512)
+        start = (default.final_state, default.final_mode)
+        tight = run_rig(model, freq_hz, amplitude, samples_per_period=512, rtol=1e-8, tolerance=1e-6, initial=start)
+        assert abs(default.dynamic_stiffness - tight.dynamic_stiffness) / abs(tight.dynamic_stiffness) < 1e-3
 
 
 @pytest.mark.parametrize("mount_file", [FLUID_FILE, APPROXIMATE_FILE, UNBOUNDED_FILE, "no_gas"])

@@ -184,9 +184,7 @@ class BalanceSystem:
         """First-order equations (rates): the unknown's scale times w; second-order ones: the model's."""
         scale = self.unknown_scale(amplitude, omega)
         second = self.model.second_order_equation_scale(amplitude, omega)
-        return np.array(
-            [second[j] if j in self.velocity_of else scale[i] * omega for i, j in enumerate(self.states)]
-        )
+        return np.array([second[j] if j in self.velocity_of else scale[i] * omega for i, j in enumerate(self.states)])
 
     def start(self, width):
         c = np.zeros((len(self.states), width))

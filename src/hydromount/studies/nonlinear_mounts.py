@@ -113,7 +113,13 @@ def waveform_table(
     measures whole cycles, never a cut one (Fig. 7 draws its first ``periods``).
     ``solver``: one of WAVEFORM_SOLVERS."""
     model = rig_model(spec, amplitude_pp_m)
-    result = steady_waveform(model, freq_hz, amplitude_pp_m, solver)
+    return waveform_frame(model, steady_waveform(model, freq_hz, amplitude_pp_m, solver), label, periods)
+
+
+def waveform_frame(model, result: RigResult, label: str, periods: int = 3) -> pd.DataFrame:
+    """:func:`waveform_table` of a steady state already found (``result``, one repetition from
+    :func:`steady_waveform` of ``model`` at f = ``result.freq_hz``)."""
+    freq_hz = result.freq_hz
     repeat = result.repeat_periods
     per_period = len(result.t_s) // repeat
     count = repeat * -(-periods // repeat) * per_period
