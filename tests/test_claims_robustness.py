@@ -1,6 +1,8 @@
-"""The claims-robustness study (paper_notes.md, A28): the sampling, the per-sample calibration to mount
-D, the verdicts (the replication table's own), the robustness table's statistics on constructed cases,
-the best reconstruction as a loadable mount file, and the small study end to end."""
+"""The claims-robustness study (paper_notes.md, A28): the sampling (the fluid parameters, the rubber
+mount's b_r and the spectra's record, transient and window), the validation of the new unknowns, the
+per-sample calibration to mount D, the verdicts (the replication table's own, Table 3's and Fig. 9's
+included), the robustness table's statistics on constructed cases, the best reconstruction as a
+loadable mount file, and the small study end to end."""
 
 from __future__ import annotations
 
@@ -12,12 +14,14 @@ import pytest
 import yaml
 from conftest import REPO
 
-from hydromount.params import load_mount
+from hydromount.paper import paper_results
+from hydromount.params import ParameterErrors, load_mount, load_vehicle
 from hydromount.replication import build_replication
 from hydromount.studies.fluid_calibration import calibrate, quasi_linear_estimate, target_from_quasi_linear
 from hydromount.sweeps.claims import (
     CLAIM_STUDIES,
     claim_verdicts,
+    linear_tables,
     rig_tables,
     start_at_piston_area,
     track_bore_interval_m,
@@ -49,6 +53,7 @@ def _variant(tmp_path, **changes):
     claims["target"] = str(PARAMS / "mount_quasilinear_D.yaml")
     claims["paper_results"] = str(REPO / "data" / "paper_results.yaml")
     claims["approximate_models"] = {k: str(REPO / "sweeps" / v) for k, v in claims["approximate_models"].items()}
+    claims["rubber"] = str(PARAMS / "mount_rubber.yaml")
     for key, value in changes.items():
         if key.startswith("outputs.claims."):
             claims[key.split(".", 2)[2]] = value
@@ -72,6 +77,9 @@ def test_sampling_is_reproducible_seeded_and_inside_the_ranges(tmp_path, method)
     assert a.points == b.points and a.points != c.points
     values = np.array([p.values for p in a.points])
     for k, axis in enumerate(a.axes):
+        if axis.choices is not None:  # the index of a choice
+            assert set(values[:, k]) <= set(range(len(axis.choices))), axis.name
+            continue
         assert values[:, k].min() >= axis.low and values[:, k].max() <= axis.high, axis.name
 
 
@@ -79,6 +87,13 @@ def test_latin_hypercube_puts_one_sample_in_each_stratum_of_every_unknown(tmp_pa
     sweep = load_sweep(_variant(tmp_path, sampling={"method": "lhs", "samples": 10, "seed": 2}))
     values = np.array([p.values for p in sweep.points])
     for k, axis in enumerate(sweep.axes):
+        if axis.choices is not None:
+            # the strata of u are cut at k / len(choices): two choices get 5 samples each, three 2-4
+            counts = np.bincount(values[:, k].astype(int), minlength=len(axis.choices))
+            assert counts.min() >= 10 // len(axis.choices) - 1 and counts.sum() == 10, axis.name
+            if len(axis.choices) == 2:
+                assert list(counts) == [5, 5], axis.name
+            continue
         u = (
             (np.log(values[:, k]) - math.log(axis.low)) / (math.log(axis.high) - math.log(axis.low))
             if axis.log
@@ -92,8 +107,117 @@ def test_sobol_sample_of_a_power_of_two_is_balanced(tmp_path):
     sweep = load_sweep(_variant(tmp_path, sampling={"method": "sobol", "samples": 32, "seed": 14}))
     for k, axis in enumerate(sweep.axes):
         column = np.array([p.values[k] for p in sweep.points])
+        if axis.choices is not None and len(axis.choices) == 2:  # kept / dropped: each half of u
+            assert np.sum(column == 0) == 16, axis.name
+            continue
+        if axis.choices is not None:
+            continue
         middle = math.sqrt(axis.low * axis.high) if axis.log else (axis.low + axis.high) / 2
         assert np.sum(column < middle) == 16, axis.name
+
+
+def test_the_rubber_and_spectra_unknowns_reach_each_points_rubber_mount_and_records(tmp_path):
+    """rubber.b_r goes into the claims output's rubber mount, spectra.* into both records (Figs. 9
+    and 10); the point table holds the choices by name and the record length in seconds."""
+    sweep = load_sweep(_variant(tmp_path, sampling={"method": "lhs", "samples": 6, "seed": 3}))
+    table = point_table(sweep).set_index("point_id")
+    assert {"rubber.b_r_N_s_per_m", "spectra.duration_s", "spectra.transient", "spectra.window"} <= set(table.columns)
+    assert set(table["spectra.transient"]) == {"kept", "dropped"}
+    assert set(table["spectra.window"]) <= {"end_taper", "rectangular", "hann"}
+    for point in sweep.points:
+        row = table.loc[point.point_id]
+        assert sweep.load_rubber(point).b_r == pytest.approx(row["rubber.b_r_N_s_per_m"])
+        assert 146.1 <= row["rubber.b_r_N_s_per_m"] <= 160.4 and 5.0 <= row["spectra.duration_s"] <= 40.0
+        settings = sweep.claims_settings(point)
+        for record in (settings.fig9, settings.fig10):
+            assert record.duration_s == pytest.approx(row["spectra.duration_s"])
+            assert (record.transient, record.window) == (row["spectra.transient"], row["spectra.window"])
+            assert (record.force_amplitude_n, record.sample_rate_hz, record.run_in_s) == (1000.0, 200.0, 40.0)
+        assert f"spectra.window={row['spectra.window']}" in sweep.describe(point)
+    # written in another time unit, the record length is still in seconds
+    ms = load_sweep(
+        _variant(
+            tmp_path,
+            sampling={"method": "lhs", "samples": 2, "seed": 3},
+            parameters={"spectra.duration_s": {"low": "5000 ms", "high": "6000 ms"}},
+        )
+    )
+    assert 5.0 <= ms.claims_settings(ms.points[0]).fig9.duration_s <= 6.0
+    assert "spectra.duration_s_ms" in point_table(ms).columns
+
+
+def test_in_a_grid_every_choice_is_a_point_and_the_dag_counts_them(tmp_path):
+    path = _variant(
+        tmp_path,
+        sampling="grid",
+        chunk_size=4,
+        parameters={
+            "rubber.b_r": {"values": ["146.1 N-s/m", "160.4 N-s/m"]},
+            "spectra.window": {"choices": ["end_taper", "rectangular", "hann"]},
+            "spectra.transient": {"choices": ["kept", "dropped"]},
+        },
+    )
+    sweep = load_sweep(path)
+    table = point_table(sweep)
+    assert len(sweep.points) == 12 and sweep.chunk_count == read_sweep_dag(path).chunk_count == 3
+    assert len(table.drop_duplicates(["rubber.b_r_N_s_per_m", "spectra.window", "spectra.transient"])) == 12
+
+
+@pytest.mark.parametrize(
+    ("parameter", "axis", "key", "problem"),
+    [
+        ("spectra.record", {"low": "5 s", "high": "10 s"}, "parameters.spectra.record", "unknown spectra setting"),
+        ("spectra.window", {"choices": ["hann", "hamming"]}, "parameters.spectra.window", "unknown window 'hamming'"),
+        ("spectra.window", {"low": 0, "high": 2}, "parameters.spectra.window", "takes names"),
+        ("spectra.window", {"choices": ["hann", "hann"]}, "parameters.spectra.window.choices", "more than once"),
+        ("spectra.transient", {"choices": ["kept", "gone"]}, "parameters.spectra.transient", "unknown transient"),
+        ("spectra.duration_s", {"low": "-5 s", "high": "40 s"}, "parameters.spectra.duration_s", "must be a positive"),
+        ("spectra.duration_s", {"low": "5 mm", "high": "40 mm"}, "parameters.spectra.duration_s", "not a unit of time"),
+        # Fig. 10's steady-state harmonics are read from the record's last 20 periods (2 s at 10 Hz)
+        ("spectra.duration_s", {"low": "1 s", "high": "40 s"}, "parameters.spectra.duration_s", "20 whole periods"),
+        ("spectrum.window", {"choices": ["hann"]}, "parameters.spectrum.window", "'spectra.<duration_s"),
+        ("rubber.b_r", {"low": "-10 N-s/m", "high": "160 N-s/m"}, "parameters.rubber.b_r", "b_r: must not be negative"),
+        ("rubber.c_r", {"low": "10 N-s/m", "high": "160 N-s/m"}, "parameters.rubber.c_r", "c_r: unknown key"),
+    ],
+)
+def test_a_bad_rubber_or_spectra_unknown_names_the_file_the_key_and_the_problem(
+    tmp_path, parameter, axis, key, problem
+):
+    data = yaml.safe_load(FULL.read_text())
+    path = _variant(tmp_path, parameters={**data["parameters"], parameter: axis})
+    with pytest.raises(ParameterErrors) as info:
+        load_sweep(path)
+    message = str(info.value)
+    assert f"{path}: {key}" in message and problem in message, message
+    # the rubber mount's problems name its file too
+    if parameter.startswith("rubber."):
+        assert str(PARAMS / "mount_rubber.yaml") in message
+
+
+def test_the_new_unknowns_need_the_claims_outputs_rubber_mount_and_records(tmp_path):
+    path = _variant(
+        tmp_path, **{"outputs.claims.rubber": None, "outputs.claims.fig9": None, "outputs.claims.fig10": None}
+    )
+    with pytest.raises(ParameterErrors) as info:
+        load_sweep(path)
+    message = str(info.value)
+    assert f"{path}: parameters.rubber.b_r: " in message and "give outputs.claims.rubber" in message
+    for setting in ("duration_s", "transient", "window"):
+        assert f"{path}: parameters.spectra.{setting}: " in message and "fig9 or fig10" in message
+    path = _variant(tmp_path, **{"outputs.claims.rubber": None})
+    with pytest.raises(ParameterErrors, match=r"outputs\.claims: fig9 compares the rubber mount"):
+        load_sweep(path)
+
+
+def test_sweep_plan_refuses_a_bad_window_with_exit_code_2(tmp_path, capsys):
+    from hydromount.cli import main
+
+    data = yaml.safe_load(FULL.read_text())
+    path = _variant(tmp_path, parameters={**data["parameters"], "spectra.window": {"choices": ["welch"]}})
+    out = tmp_path / "points.csv"
+    assert main(["sweep", "plan", str(path), "--out", str(out)]) == 2
+    assert not out.exists()
+    assert f"{path}: parameters.spectra.window: unknown window 'welch'" in capsys.readouterr().err
 
 
 def test_the_dag_view_of_the_claims_sweeps_agrees_and_lists_their_files():
@@ -101,7 +225,12 @@ def test_the_dag_view_of_the_claims_sweeps_agrees_and_lists_their_files():
         dag, full = read_sweep_dag(path), load_sweep(path)
         assert (dag.name, dag.chunk_count) == (full.name, full.chunk_count)
         inputs = dag.input_files()
-        for name in ("mount_quasilinear_D.yaml", "mount_D_approximate_flow_law.yaml", "mount_D_fluid.yaml"):
+        for name in (
+            "mount_quasilinear_D.yaml",
+            "mount_D_approximate_flow_law.yaml",
+            "mount_D_fluid.yaml",
+            "mount_rubber.yaml",
+        ):
             assert any(f.endswith(name) for f in inputs), name
         assert any(f.endswith("paper_results.yaml") for f in inputs)
 
@@ -147,6 +276,93 @@ def test_a_calibrated_sample_reproduces_mount_D_within_5_percent_on_the_fig8_gri
         assert estimate[name] == pytest.approx(value, rel=0.05), name
 
 
+# ---- Table 3 and Fig. 9 per sample, and the records of Figs. 9-10 -------------------------------------
+
+LINEAR_STUDIES = ("table3_modes_rubber", "text_modal_claims", "fig9_displacement_spectra")
+
+
+def test_one_samples_table3_and_fig9_rows_are_the_replication_tables_verdicts(tmp_path):
+    """A sample's rubber mount (its rubber.b_r) and records (its spectra.*): the Table 3, text and
+    Fig. 9 rows are those build_replication gives on the same tables, one per printed claim; Table 3
+    holds at any b_r of the sampled range (A2's interval), and the Fig. 9 rows follow the record."""
+    sweep = load_sweep(_variant(tmp_path, sampling={"method": "lhs", "samples": 6, "seed": 3}))
+    point = next(p for p in sweep.points if sweep.claims_settings(p).fig9.transient == "kept")
+    settings, rubber = sweep.claims_settings(point), sweep.load_rubber(point)
+    vehicle = load_vehicle(PARAMS / "vehicle_half.yaml")
+    target = load_mount(PARAMS / "mount_quasilinear_D.yaml")
+    tables = linear_tables(vehicle, rubber, target, settings.fig9)
+    paper = paper_results()
+    # (Table 4's rows, from the target's tables, are the replication table's, not a sample's)
+    replication = build_replication({s: paper[s] for s in (*LINEAR_STUDIES, "table4_modes_quasilinear")}, tables)
+    replication = replication[replication.study != "table4_modes_quasilinear"]
+    ours = {q: (v, h) for q, _, v, h in claim_verdicts(paper, tables)}
+    assert len(ours) == len(replication) == 12 + 2 + 4
+    for row in replication.itertuples():
+        assert ours[row.quantity][1] == bool(row.within_tolerance), row.quantity
+        assert ours[row.quantity][0] == pytest.approx(row.replicated, nan_ok=True), row.quantity
+    assert all(h for q, (_, h) in ours.items() if q.endswith((": f_n", ": zeta")))
+    # the record is the sample's: its bins are 1 / duration apart
+    spectra = tables["fig9_displacement_spectra"]
+    bins = np.diff(np.sort(spectra[(spectra.mount == "rubber") & (spectra.dof == "engine")]["freq_hz"].to_numpy()))
+    assert bins[0] == pytest.approx(1 / (round(settings.fig9.duration_s * 200) / 200))
+
+
+def test_the_rubber_b_r_decides_the_texts_damping_ratio_inside_table3s_interval():
+    """Physics of the new unknown: zeta(coupled mode II) / zeta(engine bounce) = 4 +- 0.5 (the text)
+    holds at the file's 150 N-s/m (4.44) but not at A2's lower end (146.1 N-s/m: the rubber engine
+    bounce is less damped, the ratio 4.56), while every Table 3 row holds at both."""
+    vehicle = load_vehicle(PARAMS / "vehicle_half.yaml")
+    target = load_mount(PARAMS / "mount_quasilinear_D.yaml")
+    paper = paper_results()
+    verdicts = {}
+    for b_r in ("146.1 N-s/m", "150 N-s/m"):
+        rubber = load_mount(PARAMS / "mount_rubber.yaml", {"b_r": b_r})
+        verdicts[b_r] = {q: (v, h) for q, _, v, h in claim_verdicts(paper, linear_tables(vehicle, rubber, target))}
+    ratio = "zeta ratio coupled mode II / engine bounce"
+    assert verdicts["150 N-s/m"][ratio][1] and not verdicts["146.1 N-s/m"][ratio][1]
+    assert verdicts["146.1 N-s/m"][ratio][0] > 4.5 > verdicts["150 N-s/m"][ratio][0]
+    for rows in verdicts.values():
+        assert all(h for q, (_, h) in rows.items() if q.endswith((": f_n", ": zeta")))
+        assert not any(q.startswith("Fig. 9") for q in rows)  # no record given: no Fig. 9 rows
+
+
+def test_a_dropped_transient_is_the_record_after_the_run_in():
+    """transient: dropped records duration_s after a run-in of run_in_s from rest: for a linear vehicle
+    the exact response at those times, for the fluid mount the tail of the same run from rest (the
+    compiled integrator); with the transient dropped the 20 s rubber spectrum has no engine-bounce
+    peak left (the Fig. 9 peak is the start-up transient's, A9)."""
+    from hydromount.analysis.transient import HarmonicForce, exact_response
+    from hydromount.model import load_network
+    from hydromount.mounts import mount_from_spec
+    from hydromount.network import assemble
+    from hydromount.studies.claims import claim_value
+    from hydromount.studies.responses import SpectrumSettings, displacement_spectra
+    from hydromount.studies.vehicle_spectra import MountVariant, run_vehicle
+
+    force = HarmonicForce("engine", 1000.0, 10.0)
+    dropped = SpectrumSettings(duration_s=3.0, transient="dropped", run_in_s=2.0)
+    assert dropped.times_s()[0] == pytest.approx(2.0) and len(dropped.times_s()) == 600
+    rubber = load_network(PARAMS / "vehicle_half.yaml", PARAMS / "mount_rubber.yaml")
+    response = run_vehicle(rubber, force, dropped)
+    exact = exact_response(rubber, force, 2.0 + np.arange(600) / 200.0)
+    np.testing.assert_allclose(response.displacement_m, exact.displacement_m, rtol=0, atol=1e-15)
+    fluid = MountVariant(decoupler="fixed").apply(load_mount(PARAMS / "mount_D_fluid.yaml"))
+    network = assemble(load_vehicle(PARAMS / "vehicle_half.yaml"), mount_from_spec(fluid))
+    tail, whole = run_vehicle(network, force, dropped), run_vehicle(network, force, SpectrumSettings(duration_s=5.0))
+    assert tail.t_s[0] == pytest.approx(2.0) and len(tail.t_s) == 600
+    np.testing.assert_allclose(tail.acceleration_m_per_s2, whole.acceleration_m_per_s2[400:], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(tail.transmitted_force_N, whole.transmitted_force_N[400:], rtol=0, atol=1e-6)
+    claim = paper_results()["fig9_displacement_spectra"]["claims"][0]  # the rubber engine-bounce peak
+    for transient, peak in (("kept", 7.95), ("dropped", None)):
+        settings = SpectrumSettings(transient=transient)
+        table = displacement_spectra(
+            PARAMS / "vehicle_half.yaml", {"rubber": PARAMS / "mount_rubber.yaml"}, force, settings
+        )
+        found = claim_value(claim, table)
+        # dropped: the band's highest level is the 10 Hz line's skirt at the band's edge, not a resonance
+        assert found == pytest.approx(peak) if peak else found > 9.5
+
+
 # ---- the table's statistics -------------------------------------------------------------------------
 
 
@@ -172,6 +388,17 @@ def test_first_order_index_finds_the_unknown_a_value_depends_on():
     assert math.isnan(first_order_index(x1, np.full(400, 1.1)))
 
 
+def test_first_order_index_of_a_choice_groups_the_samples_by_its_values():
+    # a value that is the choice itself: all of its variance is between the choices' groups
+    x = np.array([0, 1, 2] * 8, dtype=float)
+    assert first_order_index(x, x) == pytest.approx(1.0)
+    rng = np.random.default_rng(4)
+    # unrelated to the choice: about (3 - 1) / (24 - 1), the choices' own noise level, not the bins'
+    scores = [first_order_index(x, rng.random(24)) for _ in range(400)]
+    assert np.mean(scores) == pytest.approx(noise_level(24, 3), abs=0.03)
+    assert noise_level(24, 3) < noise_level(24)
+
+
 def _constructed_table(sweep) -> pd.DataFrame:
     """Ten points: 8 accepted (points 2 and 5 not), claim A holds in 6 of them, claim B's value is the
     piston area (so A_r decides it), and point 7 satisfies both (the best)."""
@@ -194,12 +421,16 @@ def _constructed_table(sweep) -> pd.DataFrame:
             row("claim_holds", "claim A", float(holds_a))
             row("claim_value", "claim B", area, "cm^2")
             row("claim_holds", "claim B", float(pid == 7))
+            window = points.loc[points.point_id == pid, "spectra.window"].iloc[0]
+            level = {"end_taper": 28.0, "rectangular": 29.4, "hann": 78.0}[window]
+            row("claim_value", "claim C", level, "dB")
+            row("claim_holds", "claim C", 0.0)  # holds nowhere: the best point stays 7
     results = pd.DataFrame(rows)
     return points.merge(results, on="point_id")
 
 
 def test_robustness_table_on_a_constructed_case(tmp_path):
-    sweep = load_sweep(_variant(tmp_path, sampling={"method": "lhs", "samples": 10, "seed": 5}))
+    sweep = load_sweep(_variant(tmp_path, sampling={"method": "lhs", "samples": 10, "seed": 6}))
     table = _constructed_table(sweep)
     summary = robustness_table(sweep, table).set_index("claim")
     a, b = summary.loc["claim A"], summary.loc["claim B"]
@@ -209,6 +440,10 @@ def test_robustness_table_on_a_constructed_case(tmp_path):
     # 8 samples make 2 bins: a value linear in A_r keeps about 1/4 of its variance within them
     assert b["deciding_unknown"] == "mount.piston_area" and b["first_order_index"] > 0.5
     assert b["index_noise_level"] == pytest.approx(noise_level(8))
+    # claim C is the window's alone: named, against the noise level of its three choices
+    c = summary.loc["claim C"]
+    assert c["deciding_unknown"] == "spectra.window" and c["first_order_index"] == pytest.approx(1.0)
+    assert c["index_noise_level"] == pytest.approx(noise_level(8, 3))
     assert best_point(table) == 7 and a["best_sample"] == 7 and bool(b["best_sample_holds"])
     assert b["best_sample_value"] == pytest.approx(table.loc[table.point_id == 7, "mount.piston_area_cm2"].iloc[0])
     plot_robustness(robustness_table(sweep, table), tmp_path / "robustness.png")
@@ -216,7 +451,7 @@ def test_robustness_table_on_a_constructed_case(tmp_path):
 
 
 def test_the_best_reconstruction_is_a_loadable_mount_file(tmp_path):
-    sweep = load_sweep(_variant(tmp_path, sampling={"method": "lhs", "samples": 10, "seed": 5}))
+    sweep = load_sweep(_variant(tmp_path, sampling={"method": "lhs", "samples": 10, "seed": 6}))
     table = _constructed_table(sweep)
     out = tmp_path / "best.yaml"
     assert write_best_mount(sweep, table, out) == 7
@@ -233,8 +468,9 @@ def test_the_best_reconstruction_is_a_loadable_mount_file(tmp_path):
 @pytest.mark.slow
 def test_a_small_study_runs_end_to_end_with_the_replication_tables_verdicts(tmp_path):
     """One sample on a coarse Fig. 8 grid, through the sweep machinery (run_all), into the robustness
-    table and a best mount that loads; its verdicts are those build_replication gives on the same
-    tables, and its calibration rows reproduce mount D within the tolerance."""
+    table and a best mount that loads; its verdicts (Table 3's and Fig. 9's with the sample's rubber
+    b_r and record among them) are those build_replication gives on the same tables, and its
+    calibration rows reproduce mount D within the tolerance."""
     from hydromount.paper import paper_results
     from hydromount.sweeps.chunks import run_all
 
@@ -265,9 +501,15 @@ def test_a_small_study_runs_end_to_end_with_the_replication_tables_verdicts(tmp_
         for label, file in sweep.spec.outputs.claims.approximate_models.items()
     }
     tables = rig_tables(fluid, approximate, sweep.spec.outputs.claims, "shooting")
+    point = sweep.points[0]
+    vehicle, target = load_vehicle(PARAMS / "vehicle_half.yaml"), load_mount(PARAMS / "mount_quasilinear_D.yaml")
+    tables.update(linear_tables(vehicle, sweep.load_rubber(point), target, sweep.claims_settings(point).fig9))
     paper = paper_results()
-    replication = build_replication({s: paper[s] for s in CLAIM_STUDIES}, tables)
+    studies = (*CLAIM_STUDIES, *LINEAR_STUDIES, "table4_modes_quasilinear")
+    replication = build_replication({s: paper[s] for s in studies}, tables)
+    replication = replication[replication.study != "table4_modes_quasilinear"]
     ours = {q: h for q, _, _, h in claim_verdicts(paper, tables)}
+    assert sum(q.startswith("Fig. 9") for q in ours) == 4 and sum(q.endswith(": zeta") for q in ours) == 6
     assert ours == dict(zip(replication["quantity"], replication["within_tolerance"].astype(bool), strict=True))
     holds = table[table.output == "claim_holds"].set_index("quantity")["value"].astype(bool).to_dict()
     assert holds == ours

@@ -20,6 +20,7 @@ SI_UNIT_OF_DIMENSION = {
     "damping": "N*s/m",
     "length": "m",
     "frequency": "Hz",
+    "time": "s",
     "force": "N",
     "area": "m**2",
     "pressure": "Pa",

@@ -18,6 +18,9 @@ import numpy as np
 WINDOWS = ("end_taper", "rectangular", "hann")
 END_TAPER_FRACTION = 0.1
 """Share of the record, at its end, over which the end taper falls from 1 to 0."""
+STEADY_HARMONIC_PERIODS = 20
+"""Forcing periods at the end of a record that the steady-state harmonics are read from
+(:func:`hydromount.studies.vehicle_spectra.steady_harmonics`)."""
 
 
 def window(name: str, n: int) -> np.ndarray:
@@ -75,3 +78,29 @@ def forcing_frequency_hz(t_s: np.ndarray, signal: np.ndarray) -> float:
         a, b, c = np.log(magnitude[k - 1 : k + 2])
         shift = 0.5 * (a - c) / (a - 2 * b + c) if a - 2 * b + c != 0 else 0.0
     return float((k + shift) / (len(tail) * dt))
+
+
+# The harmonics' window may span at most this many periods more than asked for, to end on a whole
+# number of samples (30 Hz at 1000 Hz: 3 periods are 100 samples, so 20 periods become 21).
+_MAX_PERIODS_PER_WHOLE_WINDOW = 1000
+
+
+def harmonic_window(sample_rate_hz: float, freq_hz: float, periods: int) -> tuple[int, int]:
+    """The window :func:`hydromount.studies.vehicle_spectra.steady_harmonics` reads: the fewest
+    whole forcing periods, at least ``periods``, that also hold a whole number of samples, as
+    (periods, samples).
+
+    With f_s / f = p / q in lowest terms (q <= 1000), q periods are p samples, so the window is the
+    smallest multiple of q periods not below ``periods``. A ValueError if no q up to 1000 fits."""
+    from fractions import Fraction
+
+    per_period = sample_rate_hz / freq_hz
+    ratio = Fraction(per_period).limit_denominator(_MAX_PERIODS_PER_WHOLE_WINDOW)
+    if abs(float(ratio) - per_period) > 1e-9 * per_period:
+        raise ValueError(
+            f"no whole number of samples in up to {_MAX_PERIODS_PER_WHOLE_WINDOW} periods of {freq_hz:g} Hz at "
+            f"{sample_rate_hz:g} Hz ({per_period:.9g} samples per period)"
+        )
+    group = ratio.denominator
+    used = -(-periods // group) * group
+    return used, int(round(used * per_period))

@@ -115,26 +115,55 @@ def frf_table(
     return pd.concat(frames, ignore_index=True)
 
 
+TRANSIENTS = ("kept", "dropped")
+
+
 @dataclass(frozen=True)
 class SpectrumSettings:
     """How a time response becomes a spectrum (Fig. 9; paper_notes.md, A9).
 
-    The force starts at t = 0 with the vehicle at rest; the record [0, duration_s) is sampled at
-    sample_rate_hz and transformed whole (the start-up transient included) with ``window``."""
+    The force starts at t = 0 with the vehicle at rest. With ``transient`` "kept" (the pipeline's)
+    the record [0, duration_s) is sampled at sample_rate_hz and transformed whole (the start-up
+    transient included) with ``window``; with "dropped" the vehicle first runs ``run_in_s`` from rest
+    and the record is the duration_s after it (what is left of the transient there is the slowest
+    modes' tail: paper_notes.md, A28)."""
 
     MAX_SAMPLES = 10_000_000
 
     duration_s: float = 20.0
     sample_rate_hz: float = 200.0
     window: str = "end_taper"
+    transient: str = "kept"
+    run_in_s: float = 40.0
+
+    @property
+    def start_index(self) -> int:
+        """The record's first sample, counted from t = 0: 0, or the run-in's samples when the
+        transient is dropped."""
+        if self.transient not in TRANSIENTS:
+            raise ValueError(f"transient must be one of {TRANSIENTS}, got {self.transient!r}")
+        if self.transient == "kept":
+            return 0
+        if not (np.isfinite(self.run_in_s) and self.run_in_s >= 0):
+            raise ValueError(f"the run-in must be a finite time of at least 0 s, got {self.run_in_s!r}")
+        return int(round(self.run_in_s * self.sample_rate_hz))
 
     def times_s(self) -> np.ndarray:
+        """The record's sample times [s] (from the run-in's end when the transient is dropped)."""
         if not (np.isfinite(self.duration_s) and np.isfinite(self.sample_rate_hz)):
             raise ValueError("duration and sample rate must be finite")
         count = int(round(self.duration_s * self.sample_rate_hz))
         if not 2 <= count <= self.MAX_SAMPLES:
             raise ValueError(f"the record has {count} samples; it needs 2 to {self.MAX_SAMPLES:.0e}")
-        return np.arange(count) / self.sample_rate_hz
+        start = self.start_index
+        if start + count > self.MAX_SAMPLES:
+            raise ValueError(f"the run-in and the record have {start + count} samples; at most {self.MAX_SAMPLES:.0e}")
+        return (start + np.arange(count)) / self.sample_rate_hz
+
+    def run_times_s(self) -> np.ndarray:
+        """Every sample time [s] from rest at t = 0 to the record's end (the run-in included)."""
+        times = self.times_s()
+        return np.arange(self.start_index + len(times)) / self.sample_rate_hz
 
     def check_force(self, force: HarmonicForce) -> None:
         """The force's frequency is below the record's Nyquist frequency (else a ValueError)."""
@@ -152,9 +181,18 @@ def displacement_spectra(
 ) -> pd.DataFrame:
     """Tidy displacement spectra of every DOF: mount, dof, freq_hz, amplitude_m, mag_db (re 1 mm);
     ``stand_ins`` as for :func:`frf_table`."""
+    networks = {
+        label: _network(vehicle_file, mount_file, (stand_ins or {}).get(label))
+        for label, mount_file in mount_files.items()
+    }
+    return network_displacement_spectra(networks, force, settings)
+
+
+def network_displacement_spectra(networks: dict, force: HarmonicForce, settings: SpectrumSettings) -> pd.DataFrame:
+    """:func:`displacement_spectra` of assembled linear models, by mount label (the exact response
+    over the settings' record)."""
     frames = []
-    for label, mount_file in mount_files.items():
-        network = _network(vehicle_file, mount_file, (stand_ins or {}).get(label))
+    for label, network in networks.items():
         response = exact_response(network, force, settings.times_s())
         freq_hz, amplitude = amplitude_spectrum(response.displacement_m, settings.sample_rate_hz, settings.window)
         for k, dof in enumerate(network.dof_names):

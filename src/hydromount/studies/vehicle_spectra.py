@@ -16,7 +16,7 @@ import pandas as pd
 
 from hydromount.analysis.approximate_estimate import mount_from_spec
 from hydromount.analysis.frf import receptance, to_db
-from hydromount.analysis.spectra import amplitude_spectrum
+from hydromount.analysis.spectra import STEADY_HARMONIC_PERIODS, amplitude_spectrum, harmonic_window
 from hydromount.analysis.transient import HarmonicForce
 from hydromount.analysis.vehicle_time import VehicleTimeResponse, time_response
 from hydromount.errors import ParameterError, ParameterErrors
@@ -74,31 +74,6 @@ def check_vehicle_mount(spec, mount_file: Path | str) -> None:
     on the mount file's ``type``."""
     if spec.type == "dynamic_stiffness_table":
         raise ParameterErrors([ParameterError(mount_file, "type", "a dynamic-stiffness table has no time response")])
-
-
-# The harmonics' window may span at most this many periods more than asked for, to end on a whole
-# number of samples (30 Hz at 1000 Hz: 3 periods are 100 samples, so 20 periods become 21).
-_MAX_PERIODS_PER_WHOLE_WINDOW = 1000
-
-
-def harmonic_window(sample_rate_hz: float, freq_hz: float, periods: int) -> tuple[int, int]:
-    """The window :func:`steady_harmonics` reads: the fewest whole forcing periods, at least
-    ``periods``, that also hold a whole number of samples, as (periods, samples).
-
-    With f_s / f = p / q in lowest terms (q <= 1000), q periods are p samples, so the window is the
-    smallest multiple of q periods not below ``periods``. A ValueError if no q up to 1000 fits."""
-    from fractions import Fraction
-
-    per_period = sample_rate_hz / freq_hz
-    ratio = Fraction(per_period).limit_denominator(_MAX_PERIODS_PER_WHOLE_WINDOW)
-    if abs(float(ratio) - per_period) > 1e-9 * per_period:
-        raise ValueError(
-            f"no whole number of samples in up to {_MAX_PERIODS_PER_WHOLE_WINDOW} periods of {freq_hz:g} Hz at "
-            f"{sample_rate_hz:g} Hz ({per_period:.9g} samples per period)"
-        )
-    group = ratio.denominator
-    used = -(-periods // group) * group
-    return used, int(round(used * per_period))
 
 
 def check_harmonic_record(settings: SpectrumSettings, force: HarmonicForce, periods: int) -> None:
@@ -227,10 +202,29 @@ def run_vehicle(
     solver: str = "compiled",
 ) -> VehicleTimeResponse:
     """The time response over the settings' record (exact, or integrated for a non-linear mount by
-    ``solver``: "compiled" or the scipy "reference", :data:`hydromount.analysis.vehicle_time.SOLVERS`)."""
+    ``solver``: "compiled" or the scipy "reference", :data:`hydromount.analysis.vehicle_time.SOLVERS`).
+    With the transient dropped the non-linear mount is integrated from rest through the run-in, and
+    the response returned is the record after it."""
     if network.clearance_elements:
-        return time_response(network, force, settings.times_s(), solver, rtol=rtol, progress=progress)
+        start = settings.start_index
+        times = settings.run_times_s() if start else settings.times_s()
+        response = time_response(network, force, times, solver, rtol=rtol, progress=progress)
+        return _from_sample(response, start) if start else response
     return time_response(network, force, settings.times_s())
+
+
+def _from_sample(response: VehicleTimeResponse, start: int) -> VehicleTimeResponse:
+    """``response`` from sample ``start`` on (the record after a run-in)."""
+    from dataclasses import replace
+
+    cut = {
+        name: getattr(response, name)[start:]
+        for name in ("t_s", "displacement_m", "velocity_m_per_s", "acceleration_m_per_s2", "transmitted_force_N")
+    }
+    for name in ("mount_states", "modes"):
+        if getattr(response, name) is not None:
+            cut[name] = getattr(response, name)[start:]
+    return replace(response, **cut)
 
 
 def _vehicle_dofs(network: Network) -> list[int]:
@@ -291,7 +285,11 @@ def spectra_table(label: str, network: Network, response: VehicleTimeResponse, s
 
 
 def steady_harmonics(
-    response: VehicleTimeResponse, network: Network, force: HarmonicForce, periods: int = 20, orders: int = 5
+    response: VehicleTimeResponse,
+    network: Network,
+    force: HarmonicForce,
+    periods: int = STEADY_HARMONIC_PERIODS,
+    orders: int = 5,
 ) -> pd.DataFrame:
     """Amplitudes of the forcing frequency's harmonics n f_e (n = 1..orders) in the last ``periods``
     whole periods of the record, or the few more :func:`harmonic_window` needs to end on a sample

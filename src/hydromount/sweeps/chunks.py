@@ -121,13 +121,22 @@ def _compute(sweep: Sweep, points, log, progress_path, started: float, interrupt
             raise ChunkInterrupted(interrupted["signal"])
         try:
             vehicle, spec = sweep.load(point)
-            base = None
+            base = claims = rubber = None
             if sweep.spec.outputs.claims is not None:  # the claims' calibration starts from the file's mount
                 if point.mount not in base_specs:
                     base_specs[point.mount] = load_mount(sweep.mount_file(point.mount))
                 base = base_specs[point.mount]
+                claims, rubber = sweep.claims_settings(point), sweep.load_rubber(point)
             rows = evaluate_point(
-                vehicle, spec, sweep.spec.outputs, sweep.spec.solver, sweep.path.parent, base, lambda s: log(f"    {s}")
+                vehicle,
+                spec,
+                sweep.spec.outputs,
+                sweep.spec.solver,
+                sweep.path.parent,
+                base,
+                lambda s: log(f"    {s}"),
+                claims,
+                rubber,
             )
         except Exception as exc:  # every failure is reported with its point, then the chunk fails
             if interrupted["signal"]:  # the interrupt, converted into an exception by a library

@@ -1,6 +1,9 @@
 """The ``claims`` output of a sweep point: calibrate the point's fluid mount to mount D's
 quasi-linear parameters, then evaluate the paper's claims about Figs. 7-8 and the Table 4 estimate
-on it with the code of the replication table (paper_notes.md, A28).
+on it with the code of the replication table (paper_notes.md, A28); with the output's ``fig10`` also
+Fig. 10's, and with its ``rubber`` mount (the point's ``rubber.*`` values in it) Table 3's and the
+text's damping ratios, and with ``fig9`` too Fig. 9's. Figs. 9 and 10 use the output's records with
+the point's ``spectra.*`` values (:meth:`hydromount.sweeps.spec.Sweep.claims_settings`).
 
 Per point, tidy rows (the columns of :mod:`hydromount.sweeps.evaluate`):
 
@@ -43,8 +46,16 @@ BOTTOM_OVER_TOP_COMPLIANCE_MIN = 20.0
 """The ranges a passenger-car mount allows (paper_notes.md, A24's table)."""
 
 CLAIM_STUDIES = ("fig7_waveforms", "fig8_dynamic_stiffness", "quasi_linear_estimates")
-"""The studies of ``data/paper_results.yaml`` whose rows a point evaluates (and with the output's
-``fig10``, ``fig10_acceleration_spectra``)."""
+"""The studies of ``data/paper_results.yaml`` whose rows every point evaluates."""
+OPTIONAL_CLAIM_STUDIES = (
+    "table3_modes_rubber",
+    "text_modal_claims",
+    "fig9_displacement_spectra",
+    "fig10_acceleration_spectra",
+)
+"""The studies a point evaluates when its tables are there: Table 3 and the text's damping ratios
+(the output's ``rubber``), Fig. 9 (``rubber`` and ``fig9``), Fig. 10 (``fig10``). Table 4 itself is
+not among them: its mount is the target's, the same in every point."""
 
 CALIBRATED_UNITS = {
     "top_compliance": "m^5/N",
@@ -138,7 +149,6 @@ def vehicle_tables(vehicle, fluid, quasi_linear, settings) -> dict:
     from hydromount.analysis.transient import HarmonicForce
     from hydromount.mounts import mount_from_spec
     from hydromount.network import assemble
-    from hydromount.studies.responses import SpectrumSettings
     from hydromount.studies.vehicle_spectra import (
         MountVariant,
         nominal_mount_amplitude_pp_m,
@@ -148,7 +158,7 @@ def vehicle_tables(vehicle, fluid, quasi_linear, settings) -> dict:
     )
 
     force = HarmonicForce(vehicle.mount_slot.engine, settings.force_amplitude_n, settings.force_freq_hz)
-    record = SpectrumSettings(settings.duration_s, settings.sample_rate_hz, settings.window)
+    record = settings.spectrum_settings()
     spectra, harmonics = [], []
     for label, spec in ((FIG10_MODEL, MountVariant(decoupler="fixed").apply(fluid)), (FIG10_REFERENCE, quasi_linear)):
         network = assemble(vehicle, mount_from_spec(spec, nominal_mount_amplitude_pp_m(vehicle, spec, force)))
@@ -164,15 +174,46 @@ def vehicle_tables(vehicle, fluid, quasi_linear, settings) -> dict:
     }
 
 
+RUBBER_MODEL, FIG9_REFERENCE = "rubber", "quasi_linear"
+"""The Fig. 9 curves' mount labels (config mounts): the rubber mount and mount D's quasi-linear model."""
+
+
+def linear_tables(vehicle, rubber, quasi_linear, settings=None) -> dict:
+    """The linear-vehicle tables of Table 3 (the vehicle with ``rubber``), Table 4 (with the target
+    ``quasi_linear``, for the text's damping ratios) and, with the Fig. 9 ``settings``, Fig. 9's
+    displacement spectra of both (their exact responses, the rules' :mod:`hydromount.studies.modal_tables`
+    and :func:`hydromount.studies.responses.network_displacement_spectra`)."""
+    from hydromount.analysis.transient import HarmonicForce
+    from hydromount.mounts import mount_from_spec
+    from hydromount.network import assemble
+    from hydromount.studies.modal_tables import modal_table
+    from hydromount.studies.responses import network_displacement_spectra
+
+    networks = {
+        label: assemble(vehicle, mount_from_spec(spec))
+        for label, spec in ((RUBBER_MODEL, rubber), (FIG9_REFERENCE, quasi_linear))
+    }
+    tables = {
+        "table3_modes_rubber": modal_table(networks[RUBBER_MODEL]),
+        "table4_modes_quasilinear": modal_table(networks[FIG9_REFERENCE]),
+    }
+    if settings is not None:
+        force = HarmonicForce(vehicle.mount_slot.engine, settings.force_amplitude_n, settings.force_freq_hz)
+        tables["fig9_displacement_spectra"] = network_displacement_spectra(
+            networks, force, settings.spectrum_settings()
+        )
+    return tables
+
+
 def claim_verdicts(paper: dict, tables: dict) -> list[tuple[str, str, float, bool]]:
-    """(quantity, unit, replicated value, holds) of every row of :data:`CLAIM_STUDIES` (and Fig. 10's
-    if ``tables`` holds its tables), one claim at
+    """(quantity, unit, replicated value, holds) of every row of :data:`CLAIM_STUDIES` (and of the
+    :data:`OPTIONAL_CLAIM_STUDIES` whose tables ``tables`` holds), one claim at
     a time through :data:`hydromount.replication.ROW_BUILDERS` (the replication table's verdicts): a
     claim that cannot be read is (NaN, False), and does not stop the others."""
     out = []
-    for study in (*CLAIM_STUDIES, "fig10_acceleration_spectra"):
+    for study in (*CLAIM_STUDIES, *OPTIONAL_CLAIM_STUDIES):
         builder, needs = ROW_BUILDERS[study]
-        if not all(name in tables for name in needs):  # Fig. 10 only with the output's fig10
+        if not all(name in tables for name in needs):  # only with the output's rubber, fig9, fig10
             continue
         printed = paper[study]
         parts = [{**printed, "claims": [claim]} for claim in printed["claims"]] if "claims" in printed else [printed]
@@ -180,6 +221,8 @@ def claim_verdicts(paper: dict, tables: dict) -> list[tuple[str, str, float, boo
             try:
                 rows = builder(study, part, *(tables[name] for name in needs))
             except (ValueError, KeyError) as exc:
+                if "claims" not in part:  # a whole table (Table 3, the ratios) reads NaN, it does not raise
+                    raise
                 claim = part["claims"][0]
                 out.append((claim["quantity"], claim["unit"], math.nan, False))
                 del exc
@@ -191,9 +234,13 @@ def claim_verdicts(paper: dict, tables: dict) -> list[tuple[str, str, float, boo
     return out
 
 
-def claims_rows(spec, base_spec, settings, base_dir: Path, solver: str, log=None, vehicle=None) -> list[dict]:
+def claims_rows(
+    spec, base_spec, settings, base_dir: Path, solver: str, log=None, vehicle=None, rubber=None
+) -> list[dict]:
     """Every ``claims`` row of one point (module docstring). ``spec``: the point's fluid mount,
-    ``base_spec``: the sweep file's (the calibration starts from its effective values)."""
+    ``base_spec``: the sweep file's (the calibration starts from its effective values), ``settings``:
+    the claims output with the point's records (:meth:`hydromount.sweeps.spec.Sweep.claims_settings`),
+    ``rubber``: the output's rubber mount with the point's values (None: no Table 3 or Fig. 9)."""
     target_spec = load_mount(base_dir / settings.target)
     target = target_from_quasi_linear(target_spec)
     cal = settings.calibration
@@ -233,6 +280,8 @@ def claims_rows(spec, base_spec, settings, base_dir: Path, solver: str, log=None
     }
     try:
         tables = rig_tables(fluid, approximate, settings, solver)
+        if rubber is not None:
+            tables.update(linear_tables(vehicle, rubber, target_spec, settings.fig9))
         if settings.fig10 is not None:
             tables.update(vehicle_tables(vehicle, fluid, target_spec, settings.fig10))
     except Exception as exc:  # counted as rejected, with the reason in the log

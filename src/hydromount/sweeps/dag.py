@@ -23,7 +23,8 @@ class SweepDag:
     mount_files: dict[str, Path]
     chunk_count: int
     claims_files: tuple[Path, ...] = ()
-    """The files of a ``claims`` output (target, paper results, approximate models and their fluid models)."""
+    """The files of a ``claims`` output (target, paper results, rubber mount, approximate models and
+    their fluid models)."""
 
     def input_files(self) -> list[str]:
         """The sweep file and every parameter file its points read (an approximate mount's fluid
@@ -50,7 +51,7 @@ def _count(path: Path, key: str, value) -> int:
 def claims_files(path: Path, claims: dict) -> tuple[Path, ...]:
     """The files a ``claims`` output reads (paths relative to the sweep file ``path``), from its raw mapping."""
     files = []
-    entries = [claims.get("target"), claims.get("paper_results")]
+    entries = [claims.get("target"), claims.get("paper_results"), claims.get("rubber")]
     approximate = claims.get("approximate_models")
     entries += list(approximate.values()) if isinstance(approximate, dict) else []
     for entry in entries:
@@ -87,11 +88,12 @@ def read_sweep_dag(path: Path | str) -> SweepDag:
         combinations = 1
         for name, axis in parameters.items():
             if not isinstance(axis, dict):
-                raise _error(path, f"parameters.{name}", "must be a mapping (values, or start, stop and num)")
-            if "values" in axis:
-                if not isinstance(axis["values"], list) or not axis["values"]:
-                    raise _error(path, f"parameters.{name}.values", "must list at least one value")
-                combinations *= len(axis["values"])
+                raise _error(path, f"parameters.{name}", "must be a mapping (values, choices, or start, stop and num)")
+            if "values" in axis or "choices" in axis:
+                form = "values" if "values" in axis else "choices"
+                if not isinstance(axis[form], list) or not axis[form]:
+                    raise _error(path, f"parameters.{name}.{form}", "must list at least one value")
+                combinations *= len(axis[form])
             else:
                 combinations *= _count(path, f"parameters.{name}.num", axis.get("num"))
     else:

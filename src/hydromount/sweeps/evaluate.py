@@ -148,10 +148,15 @@ def transmitted_force_rows(vehicle, spec, output: TransmittedForceOutput) -> lis
     ]
 
 
-def evaluate_point(vehicle, spec, outputs: Outputs, solver: str, base_dir=None, base_spec=None, log=None) -> list[dict]:
+def evaluate_point(
+    vehicle, spec, outputs: Outputs, solver: str, base_dir=None, base_spec=None, log=None, claims=None, rubber=None
+) -> list[dict]:
     """Every output the sweep file asks for, at one point (validated vehicle and mount specs).
     ``base_dir``: the sweep file's folder (the ``claims`` output's paths are relative to it);
-    ``base_spec``: the sweep file's mount without the point's changes (where its calibration starts)."""
+    ``base_spec``: the sweep file's mount without the point's changes (where its calibration starts);
+    ``claims``: the claims output with the point's ``spectra.*`` values (default ``outputs.claims``),
+    ``rubber``: its rubber mount with the point's ``rubber.*`` values
+    (:meth:`hydromount.sweeps.spec.Sweep.claims_settings`, :meth:`~hydromount.sweeps.spec.Sweep.load_rubber`)."""
     rows = []
     if outputs.dynamic_stiffness is not None:
         o = outputs.dynamic_stiffness
@@ -167,5 +172,6 @@ def evaluate_point(vehicle, spec, outputs: Outputs, solver: str, base_dir=None, 
 
         if not isinstance(spec, FluidMountSpec):
             raise ValueError(f"the claims output needs a fluid mount, got a {spec.type!r} one")
-        rows += claims_rows(spec, base_spec or spec, outputs.claims, Path(base_dir or "."), solver, log, vehicle)
+        settings = claims or outputs.claims
+        rows += claims_rows(spec, base_spec or spec, settings, Path(base_dir or "."), solver, log, vehicle, rubber)
     return rows

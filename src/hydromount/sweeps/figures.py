@@ -69,7 +69,7 @@ def nominal_values(sweep: Sweep, mount: str) -> dict[str, float]:
     values = {}
     for axis in sweep.axes:
         target, key = axis.name.split(".", 1)
-        raw = files[target].get(key)
+        raw = files.get(target, {}).get(key)  # rubber.* and spectra.* (claims sweeps) have no design value
         try:
             if isinstance(raw, (int, float)) and not isinstance(raw, bool) and not axis.unit:
                 values[axis.column] = float(raw)

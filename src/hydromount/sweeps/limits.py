@@ -37,9 +37,17 @@ class WorkLimits(_Frozen):
 
 
 def grid_size(axes: list) -> int:
-    """Points per mount of a grid of ``GridAxis`` entries, without expanding it (exact integers)."""
-    # A random axis in a grid is refused later, with its own message; it counts as one value here.
-    return math.prod(len(a.values) if getattr(a, "values", None) is not None else getattr(a, "num", 1) for a in axes)
+    """Points per mount of a grid of ``GridAxis`` (and ``ChoiceAxis``) entries, without expanding it
+    (exact integers). A random axis in a grid is refused later, with its own message; it counts as
+    one value here."""
+
+    def count(a) -> int:
+        for form in ("values", "choices"):
+            if getattr(a, form, None) is not None:
+                return len(getattr(a, form))
+        return getattr(a, "num", None) or 1
+
+    return math.prod(count(a) for a in axes)
 
 
 def work_problems(points: int, outputs, limits: WorkLimits) -> list[tuple[str, str]]:

@@ -3,9 +3,10 @@
 
 Per claim, over the accepted samples (calibrated to mount D within the tolerance and physically
 plausible): how many hold, the fraction with a Wilson 95 % interval, the unknown that most decides
-the claim's value (the largest first-order Sobol index, estimated from the samples themselves by
-binning them on each unknown, a given-data estimator: S_i = Var(E[Y | bin of X_i]) / Var(Y)), and the
-value at the best sample (the accepted sample that satisfies the most claims; ties to the smallest
+the claim's value (the first-order Sobol index farthest above its own noise level, estimated from the
+samples themselves by binning them on each unknown, a given-data estimator: S_i = Var(E[Y | bin of
+X_i]) / Var(Y); an unknown of few values, such as a choice of window, is binned by its values), and
+the value at the best sample (the accepted sample that satisfies the most claims; ties to the smallest
 calibration error).
 """
 
@@ -60,11 +61,25 @@ def bin_count(samples: int) -> int:
     return max(2, int(math.floor(math.sqrt(samples))))
 
 
+def _few_values(x: np.ndarray) -> bool:
+    """``x`` takes at most half as many values as it has samples (a choice, a 0/1): it is grouped by them."""
+    return len(np.unique(x)) <= len(x) // 2
+
+
+def _groups(x: np.ndarray, y: np.ndarray, bins: int) -> list[np.ndarray]:
+    """``y`` grouped on ``x``: by value if ``x`` takes few values (:func:`_few_values`), else sorted
+    by ``x`` and cut into ``bins`` groups of (nearly) equal count."""
+    if _few_values(x):
+        return [y[x == level] for level in np.unique(x)]
+    return np.array_split(y[np.argsort(x, kind="stable")], bins)
+
+
 def first_order_index(x: np.ndarray, y: np.ndarray, bins: int | None = None) -> float:
     """Given-data first-order Sobol index of ``y`` on ``x``: the samples sorted by ``x`` and cut into
-    ``bins`` groups of (nearly) equal count, Var of the group means (weighted by count) over Var(y).
+    ``bins`` groups of (nearly) equal count (or grouped by ``x``'s values if it takes at most half as
+    many as there are samples: a choice), Var of the group means (weighted by count) over Var(y).
     NaN if y is constant (to 1e-12 relative) or there are fewer than two samples per bin. Without any dependence it is
-    about (bins - 1) / (n - 1) (:func:`noise_level`), not 0."""
+    about (groups - 1) / (n - 1) (:func:`noise_level`), not 0."""
     x, y = np.asarray(x, float), np.asarray(y, float)
     keep = np.isfinite(x) & np.isfinite(y)
     x, y = x[keep], y[keep]
@@ -73,16 +88,34 @@ def first_order_index(x: np.ndarray, y: np.ndarray, bins: int | None = None) -> 
     if len(y) < 2 * bins or not np.ptp(y) > 1e-12 * np.abs(y).max():
         return math.nan
     total = y.var()
-    groups = np.array_split(y[np.argsort(x, kind="stable")], bins)
+    groups = _groups(x, y, bins)
     means = np.array([g.mean() for g in groups])
     weights = np.array([len(g) for g in groups]) / len(y)
     return float(np.sum(weights * (means - y.mean()) ** 2) / total)
 
 
-def noise_level(samples: int) -> float:
+def noise_level(samples: int, groups: int | None = None) -> float:
     """The expected :func:`first_order_index` of a value that does not depend on the unknown at all,
-    (bins - 1) / (samples - 1): an index near it says nothing."""
-    return (bin_count(samples) - 1) / (samples - 1) if samples > 1 else math.nan
+    (groups - 1) / (samples - 1), the groups the bins (default) or an unknown's few values: an index
+    near it says nothing."""
+    groups = groups or bin_count(samples)
+    return (groups - 1) / (samples - 1) if samples > 1 else math.nan
+
+
+def _unknown_values(axis, column: pd.Series) -> np.ndarray:
+    """An unknown's values in the points' table as numbers (a choice axis: the choice's index)."""
+    if axis.choices is not None:
+        return column.map({name: float(k) for k, name in enumerate(axis.choices)}).to_numpy(float)
+    return column.to_numpy(float)
+
+
+def _index_noise_level(x: np.ndarray, y: np.ndarray) -> float:
+    """:func:`noise_level` of :func:`first_order_index` on these samples (its groups as it forms them)."""
+    keep = np.isfinite(x) & np.isfinite(y)
+    n = int(keep.sum())
+    if n < 2:
+        return math.nan
+    return noise_level(n, len(np.unique(x[keep])) if _few_values(x[keep]) else bin_count(n))
 
 
 def _pivot(table: pd.DataFrame, output: str) -> pd.DataFrame:
@@ -125,11 +158,13 @@ def robustness_table(sweep: Sweep, table: pd.DataFrame) -> pd.DataFrame:
         n, k = len(verdict), int(verdict.sum())
         low, high = wilson_interval(k, n)
         y = values.loc[kept, claim].to_numpy(float) if kept else np.array([])
-        indices = {
-            axis.name: first_order_index(points.loc[kept, axis.column].to_numpy(float), y) for axis in sweep.axes
-        }
+        x = {axis.name: _unknown_values(axis, points.loc[kept, axis.column]) for axis in sweep.axes}
+        indices = {name: first_order_index(x[name], y) for name in x}
         finite = {name: s for name, s in indices.items() if np.isfinite(s)}
-        deciding = max(finite, key=finite.get) if finite else ""
+        noise = {name: _index_noise_level(x[name], y) for name in finite}
+        # the index farthest above its own noise level (a choice of 2 or 3 has its own, not the bins');
+        # a tie to rounding (two unknowns that split the samples alike) goes to the first in the file
+        deciding = max(finite, key=lambda name: round(finite[name] - noise[name], 12)) if finite else ""
         rows.append(
             {
                 "claim": claim,
@@ -142,7 +177,7 @@ def robustness_table(sweep: Sweep, table: pd.DataFrame) -> pd.DataFrame:
                 "ci_high": high,
                 "deciding_unknown": deciding,
                 "first_order_index": finite.get(deciding, math.nan),
-                "index_noise_level": noise_level(int(np.isfinite(y).sum())),
+                "index_noise_level": noise[deciding] if deciding else noise_level(int(np.isfinite(y).sum())),
                 "best_sample": best if best is not None else -1,
                 "best_sample_value": float(values.loc[best, claim]) if best is not None else math.nan,
                 "best_sample_holds": bool(holds.loc[best, claim]) if best is not None else False,

@@ -5,8 +5,13 @@ many points make one chunk (one job).
 A parameter is named by a dotted key into the file it changes, prefixed ``mount.`` or
 ``vehicle.`` (``mount.decoupler_gap``, ``vehicle.connections.front_suspension.stiffness``), and its
 values are written as in that file, with their unit (``0.4 mm``). For an approximate mount a key it
-does not have goes to its fluid model (:func:`hydromount.params.load_mount`). Paths in the sweep
-file are relative to the file itself.
+does not have goes to its fluid model (:func:`hydromount.params.load_mount`). A ``claims`` output
+has two more namespaces (paper_notes.md, A28): ``rubber.<key>`` changes its rubber mount file
+(``outputs.claims.rubber``: ``rubber.b_r``), and ``spectra.<setting>`` its records of Figs. 9-10
+(``outputs.claims.fig9`` and ``fig10``: ``spectra.duration_s`` with a time unit, ``spectra.transient``
+and ``spectra.window``). A parameter that takes names rather than numbers is sampled from a list,
+``{choices: [kept, dropped]}`` (each choice an equal share of the unit interval; in a grid, every
+choice). Paths in the sweep file are relative to the file itself.
 """
 
 from __future__ import annotations
@@ -18,21 +23,31 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import AfterValidator, Field, model_validator
+from pydantic import AfterValidator, Discriminator, Field, Tag, ValidationError, model_validator
 
 from hydromount.params import ParameterError, ParameterErrors, load_mount, load_vehicle, read_yaml_mapping
 from hydromount.params.loaders import _validate
 from hydromount.params.specs import _Frozen
 from hydromount.sweeps.limits import WorkLimits, grid_size, work_problems
-from hydromount.units import UnitError, split_quantity
+from hydromount.units import UnitError, split_quantity, to_si
 
-TARGETS = ("mount", "vehicle")
+TARGETS = ("mount", "vehicle", "rubber", "spectra")
+"""What a parameter changes: the point's mount file, the vehicle file, the claims output's rubber
+mount file, or the claims output's spectra settings (Figs. 9-10)."""
+
+SPECTRA_SETTINGS = ("duration_s", "transient", "window")
+"""The ``spectra.<setting>`` parameters: the record length [s] (a time unit, or a bare number of
+seconds), whether the start-up transient is kept in the record or dropped, and the window."""
+TRANSIENTS = ("kept", "dropped")
 
 
 def _parameter_name(name: str) -> str:
     target = name.split(".")[0]
     if target not in TARGETS or len(name.split(".")) < 2 or "" in name.split("."):
-        raise ValueError(f"parameter {name!r} must be 'mount.<key>' or 'vehicle.<key>[.<key>...]'")
+        raise ValueError(
+            f"parameter {name!r} must be 'mount.<key>', 'vehicle.<key>[.<key>...]', 'rubber.<key>' or "
+            f"'spectra.<{'|'.join(SPECTRA_SETTINGS)}>'"
+        )
     return name
 
 
@@ -103,6 +118,25 @@ class RandomAxis(_Frozen):
     low: str | float
     high: str | float
     distribution: Literal["uniform", "log_uniform"] = "uniform"
+
+
+def _distinct_names(values: list[str]) -> list[str]:
+    if not values:
+        raise ValueError("must list at least one choice")
+    repeated = sorted({v for v in values if values.count(v) > 1})
+    if repeated:
+        raise ValueError(f"lists {', '.join(map(repr, repeated))} more than once")
+    return values
+
+
+class ChoiceAxis(_Frozen):
+    """A parameter that takes one of a list of names (``spectra.window``, ``spectra.transient``): in
+    random sampling each choice gets an equal share of the unit interval (the k-th of n choices where
+    the sample's coordinate u is in [k/n, (k+1)/n)); in a grid, every choice."""
+
+    choices: Annotated[
+        list[Annotated[str, Field(strict=True, min_length=1)]], Field(max_length=100), AfterValidator(_distinct_names)
+    ]
 
 
 class RandomSampling(_Frozen):
@@ -193,16 +227,62 @@ class Fig8Settings(_Frozen):
         return frequency_grid(self.freq_min_hz, self.freq_max_hz, self.freq_step_hz)
 
 
-class Fig10Settings(_Frozen):
-    """Fig. 10 per point: the vehicle with the point's calibrated mount (decoupler ``fixed``, the
-    figure's fluid model) and with ``target``, under the engine force and record of config ``fig9``."""
+class RecordSettings(_Frozen):
+    """The engine force and the record that becomes a spectrum (config ``fig9``; paper_notes.md, A9):
+    ``transient`` ``kept`` (the record starts at rest with the force, the pipeline's) or ``dropped``
+    (the vehicle first runs ``run_in_s`` from rest, and the record starts after it; A28)."""
 
     force_amplitude_n: Force_N = 1000.0
     force_freq_hz: RigFrequency_Hz = 10.0
     duration_s: Duration_s = 20.0
     sample_rate_hz: SampleRate_Hz = 200.0
     window: Literal["end_taper", "rectangular", "hann"] = "end_taper"
+    transient: Literal["kept", "dropped"] = "kept"
+    # 40 s: the slowest mode of the paper's vehicle (the vehicle bounce, 1.1 Hz at 2.6 %) decays by
+    # 60 dB in 37.4 s with the rubber mount, 39.0 s with mount D's quasi-linear one (paper_notes.md, A28).
+    run_in_s: Annotated[_Number, _bounded(0.0, 3600.0, "s", "up to an hour before the record")] = 40.0
+
+    @model_validator(mode="after")
+    def _fits(self):
+        if self.force_freq_hz >= self.sample_rate_hz / 2:
+            raise ValueError(
+                f"force_freq_hz {self.force_freq_hz:g} Hz is not below the Nyquist frequency "
+                f"{self.sample_rate_hz / 2:g} Hz of sample_rate_hz"
+            )
+        if round(self.duration_s * self.sample_rate_hz) < 2:
+            raise ValueError("duration_s x sample_rate_hz must hold at least 2 samples")
+        return self
+
+    def spectrum_settings(self):
+        """The :class:`hydromount.studies.responses.SpectrumSettings` of this record."""
+        from hydromount.studies.responses import SpectrumSettings
+
+        return SpectrumSettings(self.duration_s, self.sample_rate_hz, self.window, self.transient, self.run_in_s)
+
+
+class Fig9Settings(RecordSettings):
+    """Fig. 9 per point: the vehicle with the claims output's ``rubber`` mount (with the point's
+    ``rubber.*`` values) and with ``target``, each its exact linear response, under config ``fig9``'s
+    force and record."""
+
+
+class Fig10Settings(RecordSettings):
+    """Fig. 10 per point: the vehicle with the point's calibrated mount (decoupler ``fixed``, the
+    figure's fluid model) and with ``target``, under the engine force and record of config ``fig9``."""
+
     rtol: Annotated[_Number, _bounded(1e-12, 1e-3, "", "a relative tolerance")] = 1e-8
+
+    @model_validator(mode="after")
+    def _holds_the_harmonics(self):
+        from hydromount.analysis.spectra import STEADY_HARMONIC_PERIODS, harmonic_window
+
+        used, samples = harmonic_window(self.sample_rate_hz, self.force_freq_hz, STEADY_HARMONIC_PERIODS)
+        if samples > round(self.duration_s * self.sample_rate_hz):
+            raise ValueError(
+                f"duration_s must hold the {used} whole periods of {self.force_freq_hz:g} Hz that the steady-state "
+                f"harmonics are read from ({samples / self.sample_rate_hz:g} s)"
+            )
+        return self
 
 
 class ClaimsOutput(_Frozen):
@@ -211,7 +291,9 @@ class ClaimsOutput(_Frozen):
     of ``paper_results``
     evaluated by :mod:`hydromount.replication` as the replication table does
     (:mod:`hydromount.sweeps.claims`). ``approximate_models`` maps a Fig. 8 model label to an
-    approximate mount file, whose fluid model is replaced by the point's calibrated one."""
+    approximate mount file, whose fluid model is replaced by the point's calibrated one. With
+    ``rubber`` (the rubber mount file, changed by the point's ``rubber.*`` parameters) also Table 3's
+    claims and the text's damping ratios against it, and with ``fig9`` too Fig. 9's."""
 
     target: str
     paper_results: str
@@ -219,8 +301,18 @@ class ClaimsOutput(_Frozen):
     calibration: CalibrationSettings = CalibrationSettings()
     fig7: Fig7Settings = Fig7Settings()
     fig8: Fig8Settings
+    rubber: str | None = None
+    """The rubber mount of Table 3 and Fig. 9 (absent: neither is evaluated)."""
+    fig9: Fig9Settings | None = None
+    """Also the Fig. 9 claims (needs ``rubber``; under a second a point)."""
     fig10: Fig10Settings | None = None
     """Also the Fig. 10 claims (about 5-10 s more a point; absent: the rig claims only)."""
+
+    @model_validator(mode="after")
+    def _fig9_needs_the_rubber_mount(self):
+        if self.fig9 is not None and self.rubber is None:
+            raise ValueError("fig9 compares the rubber mount with the target: give rubber (the rubber mount file)")
+        return self
 
 
 class Outputs(_Frozen):
@@ -245,13 +337,31 @@ class Outputs(_Frozen):
         return self
 
 
+def _axis_form(entry) -> str:
+    """Which axis a parameter's mapping is, by its keys: ``choices``, ``low``/``high`` (random) or a grid."""
+    if isinstance(entry, dict):
+        if "choices" in entry:
+            return "choices"
+        if "low" in entry or "high" in entry:
+            return "random"
+    return "grid"
+
+
+AXIS_FORMS = ("grid", "random", "choices")
+ParameterAxis = Annotated[
+    Annotated[GridAxis, Tag("grid")] | Annotated[RandomAxis, Tag("random")] | Annotated[ChoiceAxis, Tag("choices")],
+    Discriminator(_axis_form),
+]
+"""A parameter's values, validated as the one form its keys choose (so that an error names only that form)."""
+
+
 class SweepFile(_Frozen):
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_-]+$")]
     description: str = ""
     vehicle: str
     mounts: dict[Annotated[str, Field(pattern=r"^[A-Za-z0-9_-]+$")], str] = Field(min_length=1)
     sampling: Literal["grid"] | RandomSampling = "grid"
-    parameters: dict[Annotated[str, AfterValidator(_parameter_name)], GridAxis | RandomAxis] = Field(min_length=1)
+    parameters: dict[Annotated[str, AfterValidator(_parameter_name)], ParameterAxis] = Field(min_length=1)
     chunk_size: _Count
     solver: Literal["shooting", "reference"] = "shooting"
     outputs: Outputs
@@ -270,20 +380,35 @@ class Axis:
     distribution: str = "uniform"
     log: bool = False
     """Spaced (or sampled) logarithmically: figures draw this axis on a log scale."""
+    choices: tuple[str, ...] | None = None
+    """A choice axis's names; its values are then their indices (0, 1, ...)."""
+
+    @property
+    def target(self) -> str:
+        """What the parameter changes (:data:`TARGETS`)."""
+        return self.name.split(".", 1)[0]
+
+    @property
+    def key(self) -> str:
+        return self.name.split(".", 1)[1]
 
     @property
     def label(self) -> str:
         """For figures: ``decoupler_gap [mm]``."""
-        key = self.name.split(".", 1)[1]
-        return f"{key} [{self.unit}]" if self.unit else key
+        return f"{self.key} [{self.unit}]" if self.unit else self.key
 
     @property
     def column(self) -> str:
-        """The point table's column: the key and its unit (``mount.decoupler_gap_mm``)."""
-        return f"{self.name}_{unit_slug(self.unit)}" if self.unit else self.name
+        """The point table's column: the key and its unit (``mount.decoupler_gap_mm``; a key that
+        already ends in its unit keeps its name: ``spectra.duration_s``)."""
+        if not self.unit or self.name.endswith(f"_{unit_slug(self.unit)}"):
+            return self.name
+        return f"{self.name}_{unit_slug(self.unit)}"
 
     def text(self, value: float) -> str | float:
-        """The value as the parameter file would hold it."""
+        """The value as the parameter file would hold it (a choice axis: the choice's name)."""
+        if self.choices is not None:
+            return self.choices[int(value)]
         return f"{value!r} {self.unit}" if self.unit else value
 
 
@@ -332,17 +457,34 @@ class Sweep:
         size = self.spec.chunk_size
         return self.points[index * size : (index + 1) * size]
 
+    def target_overrides(self, point: SweepPoint) -> dict[str, dict]:
+        """The point's changes by target (:data:`TARGETS`), keyed as in the files (``spectra``: as
+        the claims output's records, ``duration_s`` in seconds)."""
+        changes = {target: {} for target in TARGETS}
+        for axis, value in zip(self.axes, point.values, strict=True):
+            if axis.target == "spectra" and axis.choices is None:
+                changes["spectra"][axis.key] = _seconds(value, axis.unit)
+            else:
+                changes[axis.target][axis.key] = axis.text(value)
+        return changes
+
     def overrides(self, point: SweepPoint) -> tuple[dict, dict]:
         """The point's (mount, vehicle) overrides, keyed as in the files."""
-        mount, vehicle = {}, {}
-        for axis, value in zip(self.axes, point.values, strict=True):
-            target, key = axis.name.split(".", 1)
-            (mount if target == "mount" else vehicle)[key] = axis.text(value)
-        return mount, vehicle
+        changes = self.target_overrides(point)
+        return changes["mount"], changes["vehicle"]
 
     def describe(self, point: SweepPoint) -> str:
         values = ", ".join(f"{a.name}={a.text(v)}" for a, v in zip(self.axes, point.values, strict=True))
         return f"point {point.point_id} (mount={point.mount}, {values})"
+
+    def _point_errors(self, point: SweepPoint, exc: ParameterErrors) -> ParameterErrors:
+        return ParameterErrors(
+            [
+                ParameterError(self.path, "parameters", f"{self.describe(point)}: {e.path}: {e.key}: {e.problem}")
+                for e in exc.errors
+            ],
+            exc.omitted,
+        )
 
     def load(self, point: SweepPoint):
         """The point's validated (vehicle spec, mount spec); errors name the sweep file and point."""
@@ -353,13 +495,39 @@ class Sweep:
                 load_mount(self.mount_file(point.mount), mount_overrides),
             )
         except ParameterErrors as exc:
-            raise ParameterErrors(
-                [
-                    ParameterError(self.path, "parameters", f"{self.describe(point)}: {e.path}: {e.key}: {e.problem}")
-                    for e in exc.errors
-                ],
-                exc.omitted,
-            ) from None
+            raise self._point_errors(point, exc) from None
+
+    @property
+    def rubber_file(self) -> Path | None:
+        """The claims output's rubber mount file (Table 3, Fig. 9), if it has one."""
+        claims = self.spec.outputs.claims
+        if claims is None or claims.rubber is None:
+            return None
+        return (self.path.parent / claims.rubber).resolve()
+
+    def load_rubber(self, point: SweepPoint):
+        """The claims output's rubber mount with the point's ``rubber.*`` values (None without a
+        rubber mount); errors name the sweep file and point."""
+        if self.rubber_file is None:
+            return None
+        try:
+            return load_mount(self.rubber_file, self.target_overrides(point)["rubber"])
+        except ParameterErrors as exc:
+            raise self._point_errors(point, exc) from None
+
+    def claims_settings(self, point: SweepPoint):
+        """The claims output with the point's ``spectra.*`` values in its ``fig9`` and ``fig10``
+        records (None without a claims output)."""
+        claims = self.spec.outputs.claims
+        spectra = self.target_overrides(point)["spectra"]
+        if claims is None or not spectra:
+            return claims
+        update = {
+            name: type(record).model_validate({**record.model_dump(), **spectra})
+            for name in ("fig9", "fig10")
+            if (record := getattr(claims, name)) is not None
+        }
+        return claims.model_copy(update=update)
 
 
 def _number_and_unit(value: str | float, path: Path, key: str) -> tuple[float, str]:
@@ -386,8 +554,17 @@ def _one_unit(entries: list[tuple[float, str]], path: Path, key: str) -> str:
     return units[0]
 
 
-def _axis(name: str, entry: GridAxis | RandomAxis, random: bool, path: Path) -> Axis:
+def _seconds(value: float, unit: str) -> float:
+    """A ``spectra.duration_s`` value in seconds: written with a time unit, or a bare number of seconds."""
+    return float(value) if not unit else to_si(f"{value!r} {unit}", "time")
+
+
+def _axis(name: str, entry: GridAxis | RandomAxis | ChoiceAxis, random: bool, path: Path) -> Axis:
     key = f"parameters.{name}"
+    if isinstance(entry, ChoiceAxis):
+        choices = tuple(entry.choices)
+        values = None if random else tuple(float(k) for k in range(len(choices)))
+        return Axis(name, "", values, 0.0, float(len(choices)), choices=choices)
     if random != isinstance(entry, RandomAxis):
         wanted = "'low' and 'high'" if random else "'values' or 'start', 'stop' and 'num'"
         sampling = "random sampling" if random else "a grid"
@@ -440,7 +617,9 @@ def _points(spec: SweepFile, axes: tuple[Axis, ...]) -> tuple[SweepPoint, ...]:
         unit_cube = unit_samples(spec.sampling, len(axes))
         columns = []
         for axis, u in zip(axes, unit_cube.T, strict=True):
-            if axis.distribution == "log_uniform":
+            if axis.choices is not None:  # the k-th of n choices on [k/n, (k+1)/n)
+                columns.append(np.minimum(np.floor(u * len(axis.choices)), len(axis.choices) - 1))
+            elif axis.distribution == "log_uniform":
                 columns.append(np.exp(np.log(axis.low) + u * (np.log(axis.high) - np.log(axis.low))))
             else:
                 columns.append(axis.low + u * (axis.high - axis.low))
@@ -456,11 +635,31 @@ def _points(spec: SweepFile, axes: tuple[Axis, ...]) -> tuple[SweepPoint, ...]:
     return tuple(points)
 
 
+def _without_axis_forms(exc: ParameterErrors, data: dict) -> ParameterErrors:
+    """The errors with the axis form pydantic puts in a parameter's key taken out
+    (``parameters.spectra.window.choices.choices`` -> ``parameters.spectra.window.choices``)."""
+    names = list(data.get("parameters") or {}) if isinstance(data.get("parameters"), dict) else []
+    errors = []
+    for error in exc.errors:
+        key = error.key
+        for name in names:
+            for form in AXIS_FORMS:
+                prefix = f"parameters.{name}.{form}"
+                if key == prefix or key.startswith(prefix + "."):
+                    key = f"parameters.{name}" + key[len(prefix) :]
+        errors.append(ParameterError(error.path, key, error.problem))
+    return ParameterErrors(errors, exc.omitted)
+
+
 def load_sweep(path: Path | str) -> Sweep:
     """Read and validate a sweep file and expand its points (cheap: no point is loaded yet; see
     :func:`validate_points`). Errors name the file and the key."""
     path = Path(path)
-    spec = _validate(SweepFile, read_yaml_mapping(path), path)
+    data = read_yaml_mapping(path)
+    try:
+        spec = _validate(SweepFile, data, path)
+    except ParameterErrors as exc:
+        raise _without_axis_forms(exc, data) from None
     random = isinstance(spec.sampling, RandomSampling)
     # The work is counted before any axis is expanded (num: 1e9 would allocate gigabytes).
     per_mount = spec.sampling.samples if random else grid_size(list(spec.parameters.values()))
@@ -471,19 +670,101 @@ def load_sweep(path: Path | str) -> Sweep:
         if not (path.parent / relative).is_file():
             raise ParameterErrors([ParameterError(path, key, f"no such file: {(path.parent / relative).resolve()}")])
     axes = tuple(_axis(name, entry, random, path) for name, entry in spec.parameters.items())
+    problems = _claims_parameter_problems(spec, axes, path)
+    if problems:
+        raise ParameterErrors([ParameterError(path, key, problem) for key, problem in problems])
     return Sweep(path, spec, axes, _points(spec, axes))
 
 
+def _axis_values(axis: Axis) -> list:
+    """Every value an axis can take, as its settings hold it: the choices, or the grid values (the
+    range's ends for a random axis)."""
+    if axis.choices is not None:
+        return list(axis.choices)
+    return list(axis.values) if axis.values is not None else [axis.low, axis.high]
+
+
+def _claims_parameter_problems(spec: SweepFile, axes: tuple[Axis, ...], path: Path) -> list[tuple[str, str]]:
+    """(key, problem) for each ``rubber.*`` or ``spectra.*`` parameter that its claims output cannot
+    take: a missing claims output, rubber mount or record, an unknown setting, a choice that is no
+    window or transient, a record length that is not a positive time or does not fit the record's
+    other settings. The rubber mount's keys and values are checked with the points (the file's own
+    validation, :func:`validate_points`)."""
+    from hydromount.analysis.spectra import WINDOWS
+
+    problems = []
+    claims = spec.outputs.claims
+    allowed_choices = {"window": WINDOWS, "transient": TRANSIENTS}
+    for axis in axes:
+        key = f"parameters.{axis.name}"
+        if axis.target == "rubber":
+            if claims is None or claims.rubber is None:
+                problems.append((key, "rubber.* changes the claims output's rubber mount: give outputs.claims.rubber"))
+                continue
+            # the range's ends in the rubber mount file (every point is loaded too, by validate_points)
+            rubber_file = (path.parent / claims.rubber).resolve()
+            for value in _axis_values(axis):
+                text = value if axis.choices is not None else axis.text(value)
+                try:
+                    load_mount(rubber_file, {axis.key: text})
+                except ParameterErrors as exc:
+                    problems += [(key, f"{text}: {e.path}: {e.key}: {e.problem}") for e in exc.errors]
+                    break
+        if axis.target != "spectra":
+            continue
+        if claims is None or (claims.fig9 is None and claims.fig10 is None):
+            problems.append((key, "spectra.* changes the claims output's records: give outputs.claims.fig9 or fig10"))
+            continue
+        if axis.key not in SPECTRA_SETTINGS:
+            problems.append((key, f"unknown spectra setting {axis.key!r}; one of: {', '.join(SPECTRA_SETTINGS)}"))
+            continue
+        if axis.key in allowed_choices:
+            allowed = allowed_choices[axis.key]
+            if axis.choices is None:
+                problems.append((key, f"takes names: write {{choices: [{', '.join(allowed)}]}} or a part of it"))
+                continue
+            unknown = [c for c in axis.choices if c not in allowed]
+            if unknown:
+                what = "window" if axis.key == "window" else "transient setting"
+                problems.append((key, f"unknown {what} {unknown[0]!r}; one of: {', '.join(allowed)}"))
+            continue
+        # duration_s: a number of seconds, positive, and a record the fig9/fig10 settings accept
+        if axis.choices is not None:
+            problems.append((key, "is a record length: write low and high (or values) in seconds, not choices"))
+            continue
+        try:
+            seconds = [_seconds(v, axis.unit) for v in _axis_values(axis)]
+        except UnitError as exc:
+            problems.append((key, f"{exc} (a record length: a time such as '20 s')"))
+            continue
+        bad = [s for s in seconds if not (math.isfinite(s) and s > 0)]
+        if bad:
+            problems.append((key, f"must be a positive record length, got {bad[0]:g} s"))
+            continue
+        for name in ("fig9", "fig10"):
+            record = getattr(claims, name)
+            for value in seconds if record is not None else []:
+                try:
+                    type(record).model_validate({**record.model_dump(), "duration_s": value})
+                except ValidationError as exc:
+                    detail = "; ".join(e["msg"].removeprefix("Value error, ") for e in exc.errors())
+                    problems.append((key, f"{value:g} s does not fit outputs.claims.{name}: {detail}"))
+                    break
+    return problems
+
+
 def validate_points(sweep: Sweep, points=None) -> None:
-    """Load every point's vehicle and mount (all of them by default); raise every problem found."""
+    """Load every point's vehicle and mount (all of them by default), and the claims output's rubber
+    mount with the point's values; raise every problem found."""
     problems: list[ParameterError] = []
     omitted = 0
     for point in sweep.points if points is None else points:
-        try:
-            sweep.load(point)
-        except ParameterErrors as exc:
-            problems += exc.errors
-            omitted += exc.omitted
+        for load in (sweep.load, sweep.load_rubber):
+            try:
+                load(point)
+            except ParameterErrors as exc:
+                problems += exc.errors
+                omitted += exc.omitted
     if problems:
         raise ParameterErrors(problems, omitted)
 
@@ -495,6 +776,12 @@ def point_table(sweep: Sweep):
     rows = []
     for point in sweep.points:
         row = {"point_id": point.point_id, "chunk": point.point_id // sweep.spec.chunk_size, "mount": point.mount}
-        row.update({axis.column: value for axis, value in zip(sweep.axes, point.values, strict=True)})
+        # a choice axis by its name (``hann``), every other in its unit
+        row.update(
+            {
+                axis.column: axis.text(value) if axis.choices is not None else value
+                for axis, value in zip(sweep.axes, point.values, strict=True)
+            }
+        )
         rows.append(row)
     return pd.DataFrame(rows)
