@@ -68,13 +68,23 @@ def _bounded(low: float, high: float, unit: str, why: str):
     return AfterValidator(check)
 
 
-def _distinct_list(values: list[float]) -> list[float]:
-    if not values:
-        raise ValueError("must list at least one value")
-    repeated = sorted({v for v in values if values.count(v) > 1})
-    if repeated:
-        raise ValueError(f"lists {', '.join(f'{v:g}' for v in repeated)} more than once")
-    return values
+def _distinct(noun: str, show):
+    """A validator of a list: not empty (at least one ``noun``), and no entry twice (each repeated
+    entry written by ``show`` in the error)."""
+
+    def check(values: list) -> list:
+        if not values:
+            raise ValueError(f"must list at least one {noun}")
+        repeated = sorted({v for v in values if values.count(v) > 1})
+        if repeated:
+            raise ValueError(f"lists {', '.join(show(v) for v in repeated)} more than once")
+        return values
+
+    return check
+
+
+_distinct_list = _distinct("value", lambda v: f"{v:g}")
+_distinct_names = _distinct("choice", repr)
 
 
 # Strict numbers: YAML's `true` is not a count, nor "5" a frequency. Every output setting has the range
@@ -118,15 +128,6 @@ class RandomAxis(_Frozen):
     low: str | float
     high: str | float
     distribution: Literal["uniform", "log_uniform"] = "uniform"
-
-
-def _distinct_names(values: list[str]) -> list[str]:
-    if not values:
-        raise ValueError("must list at least one choice")
-    repeated = sorted({v for v in values if values.count(v) > 1})
-    if repeated:
-        raise ValueError(f"lists {', '.join(map(repr, repeated))} more than once")
-    return values
 
 
 class ChoiceAxis(_Frozen):
