@@ -84,6 +84,10 @@ def clear_stale_cache(cache_dir: Path, sources: list[Path], prefix: str) -> bool
 clear_stale_cache(Path(__file__).parent / "__pycache__", [Path(__file__), *law_sources()], "compiled")
 
 _cache = {"cache": True, "fastmath": False}
+_inline = {"inline": "always", **_cache}
+"""The integrator's per-step helpers are inlined (numba IR) into it: a call to a compiled function
+counts the references of each array argument on entry and exit (two atomic operations each), which
+cost the integrator more than the laws' arithmetic when the helpers were calls."""
 
 
 # ---- systems: the rig (prescribed piston) and the vehicle (engine force) -----------------------------
@@ -91,7 +95,7 @@ _cache = {"cache": True, "fastmath": False}
 RIG, VEHICLE = 0, 1
 
 
-@nb.njit(**_cache)
+@nb.njit(**_inline)
 def system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, dz):
     """dz/dt. Rig: z = [mount (m), int F_T cos, int F_T sin]; drive = (X_a, omega). Vehicle:
     z = [x (n), v (n), mount (m), W_e, D_v]; drive = (F_0, omega, phase); mat_c, mat_k = M^-1 C, M^-1 K;
@@ -101,8 +105,10 @@ def system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, 
         s, c = np.sin(drive[1] * t), np.cos(drive[1] * t)
         x, v = drive[0] * s, drive[0] * drive[1] * c
         m = idx[4]
-        law_rhs(law, p, z[:m], mode, x, v, dz[:m])
-        f_t = law_transmitted_force(law, p, z[:m], x, v)
+        # the mount's states lead z and dz: the law reads and writes its first m entries, so it takes
+        # them whole (a slice is a new array view, and counting its references costs more than the law)
+        law_rhs(law, p, z, mode, x, v, dz)
+        f_t = law_transmitted_force(law, p, z, x, v)
         dz[m] = f_t * c
         dz[m + 1] = f_t * s
         return
@@ -127,7 +133,7 @@ def system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, 
     dz[2 * n + m + 1] = dissipated
 
 
-@nb.njit(**_cache)
+@nb.njit(**_inline)
 def _mount_offset(system, idx):
     return 0 if system == RIG else 2 * idx[0]
 
@@ -162,7 +168,7 @@ _A = np.array(
 _E = np.array([71 / 57600, 0.0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40])
 
 
-@nb.njit(**_cache)
+@nb.njit(**_inline)
 def _hermite(t0, y0, f0, t1, y1, f1, t, out):
     h = t1 - t0
     s = (t - t0) / h
@@ -174,12 +180,18 @@ def _hermite(t0, y0, f0, t1, y1, f1, t, out):
         out[i] = h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] + h11 * h * f1[i]
 
 
-@nb.njit(**_cache)
+@nb.njit(**_inline)
 def _event_value(system, law, p, idx, z, mode):
     """Free flight: distance to the upper stop (negative inside) and gap to the lower stop;
     at a stop: the pressing force (positive while in contact)."""
+    if system == RIG:  # the mount's states lead z (no view: see system_rhs)
+        return _law_event_value(law, p, z, mode)
     offset = _mount_offset(system, idx)
-    y = z[offset : offset + idx[4]]
+    return _law_event_value(law, p, z[offset : offset + idx[4]], mode)
+
+
+@nb.njit(**_inline)
+def _law_event_value(law, p, y, mode):
     if mode == FREE:
         g = law_gap(law, p, y)
         return g - law_gap_length(law, p), g
@@ -206,7 +218,7 @@ def integrate(
     )  # fmt: skip
 
 
-@nb.njit(**_cache)
+@nb.njit(**_inline)
 def _jacobian_times(law, p, drive, t, z, mode, phi, out):
     """out = J(t, z) phi, the rig's variational rate (the law's Jacobian at the piston's x(t), v(t))."""
     x = drive[0] * np.sin(drive[1] * t)
@@ -305,6 +317,7 @@ def integrate_sensitivity(
     t = t0
     h = h0 if h0 > 0 else (t1 - t0) * 1e-3
     k = np.zeros((7, n_z))
+    rate = np.zeros(n_z)  # one stage's rate, copied into k (k[stage] would be a view per stage)
     tmp = np.zeros(n_z)
     z_new = np.zeros(n_z)
     err = np.zeros(n_z)
@@ -339,7 +352,9 @@ def integrate_sensitivity(
                     acc += h * _A[stage, j] * k[j, i]
                 tmp[i] = acc
             system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t + _C[stage] * h, tmp,
-                       mode, k[stage])  # fmt: skip
+                       mode, rate)  # fmt: skip
+            for i in range(n_z):
+                k[stage, i] = rate[i]
             if n_s > 0:
                 for i in range(n_z):
                     stage_z[stage, i] = tmp[i]

@@ -104,22 +104,32 @@ def top_compliance(p, p1):
 def rhs(p, y, mode, x, v, dy):
     """dy/dt (7) in ``mode`` (0 free, 1 upper, 2 lower) at piston displacement x [m], velocity v [m/s]:
     Eqs. (2)-(5), and the rates of the work and dissipation quadratures [W]."""
-    p1, p2, q_i, q_d = y[P1], y[P2], y[Q_I], y[Q_D]
+    p1, p2, q_i = y[P1], y[P2], y[Q_I]
     r_i = passage_resistance(p[R_I0], p[R_I1], q_i)  # R_i(q_i), the inertia track
     dy[Q_I] = (p1 - p2 - r_i * q_i) / p[I_I]
-    dissipated = r_i * q_i * q_i
+    # No local is bound on both paths of a branch (that trips numba's scope check once the kernel is
+    # inlined into the integrator), and at a stop the plate's flow state is not read at all (a scipy
+    # reference's finite-difference Jacobian steps a state nothing depends on until it overflows).
     if mode == 0:
+        q_d = y[Q_D]
         r_d = passage_resistance(p[R_D0], p[R_D1], q_d)  # R_d(q_d), the decoupler gap
         dy[Q_D] = (p1 - p2 - r_d * q_d) / p[I_D]
-        dissipated += r_d * q_d * q_d
+        dy[DISSIPATED] = r_i * q_i * q_i + r_d * q_d * q_d + p[B_R] * v * v
+        _chamber_rates(p, y, x, v, q_i, q_d, dy)
     else:
-        q_d = 0.0
         dy[Q_D] = 0.0
-    dy[P1] = (p[A_R] * v - q_i - q_d) / top_compliance(p, p1)
+        dy[DISSIPATED] = r_i * q_i * q_i + p[B_R] * v * v
+        _chamber_rates(p, y, x, v, q_i, 0.0, dy)
+
+
+@_kernel
+def _chamber_rates(p, y, x, v, q_i, q_d, dy):
+    """The rates of p_1, p_2 (Eqs. 2-3), of the plate's swept volume and of the input work, for the
+    passages' flows q_i and q_d (q_d = 0 at a stop)."""
+    dy[P1] = (p[A_R] * v - q_i - q_d) / top_compliance(p, y[P1])
     dy[P2] = (q_i + q_d) / p[C_2]
     dy[V_D] = q_d
     dy[WORK] = transmitted_force(p, y, x, v) * v
-    dy[DISSIPATED] = dissipated + p[B_R] * v * v
 
 
 @_kernel

@@ -21,8 +21,10 @@ inlined, and on a two-state toy integrator that was 2x (a cfunc) to 5x (a tuple 
 per step; numba's own dispatcher objects as arguments are not cached on disk at all. These branches
 compile to one comparison of an integer per call.
 
-The functions are ``register_jitable``: compiled into each caller (so numba's on-disk cache of the
-caller holds the laws' code too; :mod:`hydromount.analysis.compiled` clears that cache when a law's
+The functions are ``register_jitable`` and inlined (numba IR) into each caller: a call would count
+the references of its array arguments on entry and exit, atomic operations that cost the
+integrator's step more than the laws' arithmetic. So numba's on-disk cache of the caller holds the
+laws' code too (:mod:`hydromount.analysis.compiled` clears that cache when a law's
 source changes, ``law_sources``).
 """
 
@@ -59,7 +61,11 @@ def law_sources() -> list[Path]:
     return [Path(__file__), *(Path(m.__file__) for m in modules)]
 
 
-@register_jitable
+_dispatch = register_jitable(inline="always")
+"""How the functions below are compiled: into their callers (module docstring)."""
+
+
+@_dispatch
 def law_rhs(law, p, y, mode, x, v, dy):
     if law == 0:
         fluid.rhs(p, y, mode, x, v, dy)
@@ -69,7 +75,7 @@ def law_rhs(law, p, y, mode, x, v, dy):
         bushing.rhs(p, y, mode, x, v, dy)
 
 
-@register_jitable
+@_dispatch
 def law_rhs_jacobian(law, p, y, mode, x, v, phi, out):
     """out = J phi, J = d(dy/dt)/dy over the law's periodic states (``phi``, ``out``: n_periodic x k)."""
     if law == 0:
@@ -80,7 +86,7 @@ def law_rhs_jacobian(law, p, y, mode, x, v, phi, out):
         bushing.rhs_jacobian(p, y, mode, x, v, phi, out)
 
 
-@register_jitable
+@_dispatch
 def law_transmitted_force(law, p, y, x, v):
     if law == 0:
         return fluid.transmitted_force(p, y, x, v)
@@ -89,7 +95,7 @@ def law_transmitted_force(law, p, y, x, v):
     return bushing.transmitted_force(p, y, x, v)
 
 
-@register_jitable
+@_dispatch
 def law_gap(law, p, y):
     if law == 0:
         return fluid.gap(p, y)
@@ -98,7 +104,7 @@ def law_gap(law, p, y):
     return bushing.gap(p, y)
 
 
-@register_jitable
+@_dispatch
 def law_gap_length(law, p):
     if law == 0:
         return fluid.gap_length(p)
@@ -107,7 +113,7 @@ def law_gap_length(law, p):
     return bushing.gap_length(p)
 
 
-@register_jitable
+@_dispatch
 def law_pressing_force(law, p, y, mode):
     if law == 0:
         return fluid.pressing_force(p, y, mode)
@@ -116,7 +122,7 @@ def law_pressing_force(law, p, y, mode):
     return bushing.pressing_force(p, y, mode)
 
 
-@register_jitable
+@_dispatch
 def law_impact(law, p, y, stop):
     if law == 0:
         return fluid.impact(p, y, stop)
@@ -125,7 +131,7 @@ def law_impact(law, p, y, stop):
     return bushing.impact(p, y, stop)
 
 
-@register_jitable
+@_dispatch
 def law_put_at_stop(law, p, y, stop):
     if law == 0:
         fluid.put_at_stop(p, y, stop)
