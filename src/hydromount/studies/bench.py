@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from hydromount.analysis.approximate_estimate import rig_model
 from hydromount.params import load_mount
 from hydromount.studies.nonlinear_mounts import stiffness_sweep
 from hydromount.studies.responses import frequency_grid
@@ -63,9 +64,17 @@ def grid_benchmark(
     cases: dict[str, tuple], freq_hz, amplitudes_pp_m, say: Callable[[str], None] = print
 ) -> pd.DataFrame:
     """Seconds per point and deviation from the reference for each model and solver (one row each).
-    ``cases`` maps a label to (mount spec, solvers), the solvers including "reference"."""
+    ``cases`` maps a label to (mount spec, solvers), the solvers including "reference".
+
+    What is timed is the steady-state solve of each point, the same for every solver: the models are
+    built before any clock starts. The paper's reading of the approximate model takes its constants at
+    each amplitude from a quasi-linear estimate of the fluid model (15 fluid-model points by shooting,
+    cached per amplitude in the process); made inside the first solver's sweep, it was charged to
+    that solver alone, at every amplitude after the first (the compile warm-up made the first)."""
     rows = []
     for label, (spec, solvers) in cases.items():
+        for amplitude in amplitudes_pp_m:  # the approximate model's estimates (cached), outside the clocks
+            rig_model(spec, amplitude)
         if "shooting" in solvers:  # compile (or load the compiled cache) before any clock starts
             stiffness_sweep(spec, freq_hz[:2], amplitudes_pp_m[:1], label, "shooting")
         tables, seconds = {}, {}
