@@ -11,10 +11,9 @@ matrix at every switch (:func:`hydromount.analysis.compiled.integrate_sensitivit
 ``rhs_jacobian``): one run, about twice a plain one, and free of the step-size control's noise.
 ``jacobian="finite_differences"`` takes it instead from one run per unknown (the former method, which
 includes the saltation without writing it down), kept as the independent check. In a sweep the first
-guess is the secant through the last two orbits; the first run from it carries the variational
-equations, later steps are chord steps, and a run carries them again only where that pays
-(:meth:`CompiledRig._newton_variational`; with finite differences, Newton's first Jacobian is the
-secant through the two orbits' monodromies).
+guess is the secant through the last two orbits and Newton's first Jacobian the secant through their
+monodromies; Newton steps are chord steps, and a run carries the variational equations only where
+that pays (:meth:`CompiledRig._newton_variational`).
 
 Two directions are neutral, with a multiplier of exactly 1. Each model conserves one quantity: the
 fluid model the chambers' volume balance V_1(p_1) + C_2 p_2 - A_r x (V_1 the top chamber's volume
@@ -362,21 +361,14 @@ class CompiledRig:
         """Newton on the period map with the monodromy from the variational equations.
 
         A run that carries them (:meth:`run` with ``sensitivity``) gives the exact Jacobian of the
-        period map but costs about twice a plain run, so Newton uses it where it pays: the first run,
-        from the start (in a sweep the secant predictor's orbit), carries them, so the first step is a
-        full Newton step (from a neighbour's monodromy, extrapolated, it was a chord step that cut the
-        residual some 50-fold, where the exact Jacobian cuts it 1000-fold or more, which saves a run a
-        point); later steps are chord steps with that Jacobian, Broyden-updated, and
+        period map but costs about twice a plain run, so Newton uses it where it pays: steps are
+        chord steps with the last Jacobian known (the neighbour's monodromy in a sweep, Broyden-updated),
         a run carries the variational equations when the step is expected to converge (the last
         contraction of the residual, applied once more, falls below the tolerance) or when the chord
         stops contracting (less than fourfold), and the converged orbit's own monodromy always comes
         from such a run at the orbit itself: its eigenvalues are the Floquet multipliers. The unknowns
         and the dependent state as in :meth:`_newton_finite_differences`; the dependent state's share
-        enters by the chain rule (d z_d / d z_i = -(dI/dz_i) / (dI/dz_d), I the conserved quantity).
-        A start from which Newton is stuck is given up early: a step with the exact Jacobian that no
-        damping makes reduce the residual, or two such steps in a row that do not halve it (the plate
-        in the wrong mode at the section for this orbit: each such iteration cost five runs before,
-        up to ten iterations a start); :meth:`steady_state` then tries its next start."""
+        enters by the chain rule (d z_d / d z_i = -(dI/dz_i) / (dI/dz_d), I the conserved quantity)."""
         unknowns = self._unknowns(mode)
         n = self.n_periodic
         z = z.copy()
@@ -409,11 +401,14 @@ class CompiledRig:
                 raise _NoJacobian  # a grazing switch (the saltation's rate ~ 0): nothing to steer by
             return r, jacobian, end_mode
 
+        previous = self._previous_jacobian
+        reuse = (
+            previous is not None and previous[0] == mode and previous[1] == repeat
+            and previous[2].shape[0] == unknowns.size and not phase
+        )  # fmt: skip
         try:
-            r, exact, end_mode = residual(z, exact=True)
-            jacobian = exact
-            fresh = True  # the Jacobian is the exact one at the current iterate
-            stalls = 0  # consecutive steps with a fresh Jacobian that did not halve the residual
+            r, exact, end_mode = residual(z, exact=not reuse)
+            jacobian = previous[2] if reuse else exact
             contraction = 1e-2  # expected of the first step from a neighbour's orbit
             for iteration in range(1, max_iterations + 1):
                 norm = np.abs(r).max()
@@ -438,14 +433,7 @@ class CompiledRig:
                         break
                     damping *= 0.5
                 trial_norm = np.abs(r_trial).max()
-                # Newton with the exact Jacobian that cannot reduce the residual, or twice in a row not
-                # halve it, is stuck (the plate's mode at the section wrong for this orbit, a grazing
-                # switch): the next start (module docstring) does better than more iterations here.
-                stalls = stalls + 1 if fresh and trial_norm > 0.5 * norm else 0
-                if fresh and trial_norm >= norm or stalls >= 2:
-                    break
                 contraction = min(max(trial_norm / norm, 1e-6), 1.0)
-                fresh = True
                 if exact is not None:
                     jacobian = exact
                 elif trial_norm > 0.25 * norm:  # the chord has stopped contracting: the exact Jacobian
@@ -454,7 +442,6 @@ class CompiledRig:
                 else:
                     step = (trial[unknowns] - z[unknowns]) / u_scale
                     jacobian = jacobian + np.outer(r_trial - r - jacobian @ step, step) / (step @ step)
-                    fresh = False
                 z, r, end_mode = trial, r_trial, trial_mode
         except _NoJacobian:
             pass
