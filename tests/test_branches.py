@@ -31,8 +31,10 @@ def test_the_balance_s_branch_loses_stability_by_period_doubling_and_the_rig_sho
     stable to about 6.2 Hz and unstable below about 5.95 Hz, without a fold and without a branch
     point: its largest multiplier is real and negative there and crosses -1 (a period doubling, which
     the bordered determinant does not see). The rig (the integrator, another method) finds no stable
-    period-1 orbit below it: at 6 Hz the attractor it waits for repeats after 2 periods (Fig. 8
-    records it, steady_state_method "waiting"), and at 4.8 Hz it waits too.
+    period-1 orbit below it: at 6 Hz from rest Newton meets another unstable period-1 orbit (a real
+    multiplier above +1, which no doubling follows) and the attractor it waits for repeats after 2
+    periods, and at 4.8 Hz it waits too. (Fig. 8's sweep up from 1 Hz meets at 6 Hz the orbit whose
+    multiplier is below -1, and shooting finds the 2-period orbit from it, tests/test_period_doubling.py.)
 
     (With the unbounded mount D, before issue 14, the branch lost stability at a branch point near
     6.3 Hz through a real multiplier crossing +1, and shooting found a second, stable period-1 orbit

@@ -374,9 +374,9 @@ def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
     equations; shooting.MONODROMY_STEP for the finite-difference one). On the unbounded mount D
     (params/mount_D_fluid_unbounded.yaml), whose orbit there is stable: the pipeline's mount D (with
     the free gas, its chamber stiffer, A24) cavitates at this point and its period-1 orbit is
-    unstable, so shooting rejects it and waits (no multipliers of its answer); there shooting's
-    rejected multiplier and the balance's agree within 0.005 and both exceed 1 (two independent
-    monodromies of the same orbit)."""
+    unstable (by a period doubling), so shooting rejects it and finds the stable 2-period orbit
+    instead; there shooting's rejected multiplier and the balance's agree within 0.005 and both
+    exceed 1 (two independent monodromies of the same orbit)."""
     from hydromount.analysis.balance_stability import balance_stability
     from hydromount.analysis.harmonic_balance import HarmonicBalance
     from hydromount.studies.nonlinear_mounts import HARMONIC_BALANCE_HARMONICS
@@ -391,7 +391,7 @@ def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
     shot = CompiledRig(model).steady_state(38.0, 1e-3)
     balance = HarmonicBalance(model, HARMONIC_BALANCE_HARMONICS)
     stability = balance_stability(model, balance, balance.solve(38.0, 1e-3), CompiledRig(model))
-    assert np.isnan(shot.largest_multiplier) and not stability.stable
+    assert shot.repeat_periods == 2 and shot.stable and not stability.stable
     assert shot.rejected_multiplier == pytest.approx(stability.largest_multiplier, abs=5e-3)
     assert shot.rejected_multiplier > 1.0
     # ... and a step too large breaks an orbit with short free flights: the approximate model at

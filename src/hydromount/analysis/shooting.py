@@ -58,6 +58,27 @@ the Fig. 8 grid 1e-4 calls unstable exactly the fluid model's four orbits at 1 m
 adds 0.5 mm, 1 Hz)."""
 
 
+DOUBLING_STEPS = (0.1, 0.3, 0.03)
+"""Distances from an orbit that lost its stability by period doubling, along the flip multiplier's
+eigenvector in units of each state's scale, from which Newton looks for the doubled orbit (in this
+order). At mount D's 2 mm p-p window (30.5-36 Hz) the doubled orbit lies 0.03-0.08 away: from 0.1 Newton
+converges in 4-7 iterations, from 0.03 or closer it falls back onto the unstable orbit, from 0.3 it
+fails."""
+MODE_MISMATCH_RUNS = 2
+"""Newton gives a start up when the run from it and from its next iterate both end the period in
+another contact state than they began in: the orbit sought has the plate elsewhere at the section
+(at 2 mm p-p the approximate model's plate leaves its stop just before t = 0 above 47 Hz), and the
+damped steps that keep the residual falling halve it per iteration, ten iterations of three runs for
+nothing; the next start (one period on, or another section) finds it."""
+DOUBLING_ITERATIONS = 6
+"""Newton's iterations for a doubled orbit (it converges in 3-7 where it exists)."""
+DOUBLING_BUDGET_PERIODS = 60
+"""Periods the search for doubled orbits may spend at a point before it leaves the point to waiting
+(150 + 40 periods): at 1 mm p-p, 5 Hz (Fig. 7's point) the orbits double twice and the 4-period
+orbit's Newton fails, about 150 periods a try."""
+MAX_REPEAT_PERIODS = 8
+"""The longest repeat shooting looks for, as the reference (subharmonics up to 8 periods)."""
+
 JACOBIANS = ("variational", "finite_differences")
 """How Newton's Jacobian and the monodromy are found: from the variational equations integrated with
 the period (one run gives both, exact to the integration's accuracy), or by finite differences of
@@ -149,6 +170,12 @@ class CompiledRig:
         self._previous_jacobian = None
         # The last two orbits of a sweep, (f, X p-p, state, mode, monodromy): the secant predictor.
         self._history = []
+        # The scaled Jacobian of P^m - I at the last orbit Newton converged to, (mode, m, matrix):
+        # its eigenvector at a multiplier below -1 is where a period-doubled orbit lies.
+        self._orbit_jacobian = None
+        # The last steady state this rig returned, when it repeats after more than one period
+        # (state, mode name, repeat): the next point of a sweep first looks for that orbit again.
+        self._subharmonic = None
 
     # -- one or more periods ---------------------------------------------------------------------
 
@@ -260,8 +287,14 @@ class CompiledRig:
             attempts.insert(0, (0, 1, 0.0, predicted))
         elif initial is None:  # a new sweep
             self._history.clear()
+        subharmonic, self._subharmonic = self._subharmonic, None
+        if initial is not None and subharmonic is not None and np.array_equal(subharmonic[0], initial[0]):
+            # the neighbour repeats after m periods: first the m-period orbit from it
+            attempts.insert(0, (0, subharmonic[2], 0.0, None))
+        else:
+            subharmonic = None
         done = 0
-        for warmup, repeat, phase, override in attempts:
+        for attempt, (warmup, repeat, phase, override) in enumerate(attempts):
             for k in range(warmup):
                 z, mode, *_ = self.run(z, mode, freq_hz, amplitude, 1, done + k)
             done += warmup
@@ -277,7 +310,22 @@ class CompiledRig:
             if found is None:
                 continue
             z0, multipliers, iterations, last = found
+            looking_again = subharmonic is not None and attempt == 0
+            if looking_again and self._repeats_sooner(last, repeat, scale, tolerance):
+                continue  # the subharmonic has merged into an orbit of fewer periods: found as such next
             state = self._record(z0, start_mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, True, last)
+            rejected = float("nan")
+            if not state.stable:
+                # An orbit that lost its stability by period doubling: the stable orbit of twice the
+                # periods born there (what a rig settles on), found by Newton too.
+                doubled = self._doubled_orbit(z0, start_mode, freq_hz, amplitude, repeat, scale, tolerance,
+                                              max_iterations, phase)  # fmt: skip
+                if doubled is not None:
+                    rejected = state.largest_multiplier
+                    z0, repeat, (_, multipliers, iterations, last) = doubled
+                    state = self._record(
+                        z0, start_mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, True, last
+                    )
             if phase:  # the state at t = 0 (mod T), where the next point of a sweep starts
                 boundary, boundary_mode, *_ = self.run(z0, start_mode, freq_hz, amplitude, repeat - phase, phase)
                 state = replace(state, state=boundary[: self.n_mount], mode=cc.MODE_NAMES[boundary_mode])
@@ -285,7 +333,12 @@ class CompiledRig:
                 if not phase and repeat == 1 and self._previous_jacobian is not None:
                     self._history.append((freq_hz, amplitude_pp_m, state.state, state.mode, self._previous_jacobian))
                     del self._history[:-2]
-                return state
+                elif repeat > 1:
+                    self._history.clear()
+                    self._subharmonic = (state.state, state.mode, repeat)
+                return replace(state, rejected_multiplier=rejected)
+            if looking_again:
+                continue  # the neighbour's subharmonic is unstable here: the period-1 orbit next
             # An unstable orbit is not what a rig shows: let the integrator find the attractor.
             rejected = state.largest_multiplier
             break
@@ -295,6 +348,78 @@ class CompiledRig:
         self._history.clear()
         state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
         return replace(state, method="waiting", rejected_multiplier=rejected)
+
+    def _repeats_sooner(self, run, repeat: int, scale: np.ndarray, tolerance: float) -> bool:
+        """Whether the ``repeat``-period orbit recorded in ``run`` (256 samples a period from its
+        section) already repeats after a divisor d of ``repeat`` periods: its state d periods on is
+        its start to 100 times Newton's tolerance in units of each state's scale (at the section, not
+        between: an impact a little earlier or later jumps a sample near it)."""
+        samples = run[4][:, : self.n_periodic] / scale
+        for divisor in range(1, repeat):
+            if repeat % divisor == 0 and np.abs(samples[256 * divisor] - samples[0]).max() < 100 * tolerance:
+                return True
+        return False
+
+    def _doubled_orbit(self, z0, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase):
+        """The stable orbit of 2m periods born where the m-period orbit ``z0`` lost its stability by
+        period doubling (its monodromy has a real multiplier below -1), or None.
+
+        Past a supercritical flip the doubled orbit lies along the multiplier's eigenvector v, at a
+        distance that grows like the square root of (|mu| - 1); from z0 + s v, for a few sizes s in
+        units of each state's scale (``DOUBLING_STEPS``; a start too close to z0 converges back onto
+        it, which is then unstable under the 2m-period map too), Newton on the 2m-period map with its
+        exact Jacobian from the first step. (Not a chord from M^2 - I, M the monodromy at z0: along v
+        that has the eigenvalue mu^2 - 1 > 0, where the doubled orbit's has about -2 (mu^2 - 1), so the
+        chord steps the wrong way; tried, it failed at 31 and 32 Hz.) An unstable doubled orbit that doubles again is
+        followed the same way, up to 8 periods (the reference's longest repeat). Returns (state, 2m,
+        Newton's result) for the stable one."""
+        unknowns = self._unknowns(mode)
+        u_scale = scale[unknowns]
+        gap_index, gap_top = self.model.gap_state, self.model.gap_state_top
+        identity = np.eye(unknowns.size)
+        spent = self.periods_integrated
+        while 2 * repeat <= MAX_REPEAT_PERIODS:
+            jacobian_mode, jacobian_repeat, jacobian = self._orbit_jacobian
+            if jacobian_mode != mode or jacobian_repeat != repeat or jacobian.shape[0] != unknowns.size:
+                return None
+            monodromy = jacobian + identity
+            multipliers, vectors = np.linalg.eig(monodromy)
+            k = int(np.argmin(multipliers.real))
+            if not (multipliers[k].real < -1.0 and abs(multipliers[k].imag) < 1e-12):
+                return None  # lost its stability otherwise (a fold, a torus): left to waiting
+            direction = vectors[:, k].real / np.abs(vectors[:, k].real).max()
+            invariant = self.conserved(z0)
+            fell_back = 0.0  # the largest start that converged back onto z0: smaller ones would too
+            for size in DOUBLING_STEPS:
+                if self.periods_integrated - spent > DOUBLING_BUDGET_PERIODS:
+                    return None
+                if size <= fell_back:
+                    continue
+                trial = self._complete(z0, invariant)
+                trial[unknowns] += size * direction * u_scale
+                if mode == cc.FREE:
+                    trial[gap_index] = min(max(trial[gap_index], 0.0), gap_top)
+                trial = self._complete(trial, invariant)
+                self._previous_jacobian = None  # see the docstring: no chord from M^2 - I
+                try:
+                    found = self._newton(trial, mode, freq_hz, amplitude, 2 * repeat, scale, tolerance,
+                                         min(max_iterations, DOUBLING_ITERATIONS), phase)  # fmt: skip
+                except OutOfGapError:
+                    found = None
+                if found is None or self._repeats_sooner(found[3], 2 * repeat, scale, tolerance):
+                    continue
+                if np.abs((found[0] - z0)[unknowns] / u_scale).max() < 1e-3:
+                    fell_back = size  # back onto the orbit it started from: a larger step next
+                    continue
+                mu = found[1]
+                mu = np.abs(mu[np.abs(mu - 1.0) >= NEUTRAL_TOLERANCE])
+                if mu.size == 0 or mu.max() < 1.0:
+                    return found[0], 2 * repeat, found
+                break  # unstable: it may double again
+            else:
+                return None
+            z0, repeat = found[0], 2 * repeat
+        return None
 
     def _secant_prediction(self, freq_hz, amplitude_pp_m, initial):
         """The secant predictor of a sweep in frequency: when ``initial`` is the last orbit this rig
@@ -410,6 +535,7 @@ class CompiledRig:
             r, exact, end_mode = residual(z, exact=not reuse)
             jacobian = previous[2] if reuse else exact
             contraction = 1e-2  # expected of the first step from a neighbour's orbit
+            mismatched = int(end_mode != mode)
             for iteration in range(1, max_iterations + 1):
                 norm = np.abs(r).max()
                 if norm < tolerance and end_mode == mode:
@@ -417,6 +543,7 @@ class CompiledRig:
                         r, exact, end_mode = residual(z, exact=True)
                     multipliers = np.linalg.eigvals(exact + identity)
                     self._previous_jacobian = (mode, repeat, exact) if not phase else None
+                    self._orbit_jacobian = (mode, repeat, exact)
                     return z, multipliers, iteration - 1, last["run"]
                 # Least squares with the neutral direction (a singular value ~ 0) cut off.
                 delta, *_ = np.linalg.lstsq(jacobian, -r, rcond=1e-7)
@@ -443,6 +570,9 @@ class CompiledRig:
                     step = (trial[unknowns] - z[unknowns]) / u_scale
                     jacobian = jacobian + np.outer(r_trial - r - jacobian @ step, step) / (step @ step)
                 z, r, end_mode = trial, r_trial, trial_mode
+                mismatched = mismatched + 1 if end_mode != mode else 0
+                if mismatched >= MODE_MISMATCH_RUNS:
+                    break  # the orbit is in another contact state at the section: the next start
         except _NoJacobian:
             pass
         self._previous_jacobian = None
@@ -502,6 +632,7 @@ class CompiledRig:
                 jacobian = jacobian_at(z, r, MONODROMY_STEP)
                 multipliers = np.linalg.eigvals(jacobian + np.eye(unknowns.size))
                 self._previous_jacobian = (mode, repeat, jacobian) if not phase else None
+                self._orbit_jacobian = (mode, repeat, jacobian)
                 return z, multipliers, iteration - 1, last["run"]
             # Least squares with the neutral direction (a singular value ~ 0) cut off.
             delta, *_ = np.linalg.lstsq(jacobian, -r, rcond=1e-7)
