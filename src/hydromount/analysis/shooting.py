@@ -27,9 +27,11 @@ cut off, and multipliers within ``NEUTRAL_TOLERANCE`` of 1 are reported as neutr
 
 The unknowns are the first five mount states less the conserved quantity's dependent one, and less
 the two that a stop fixes (the gap coordinate and its rate) when the period boundary finds the plate
-at a stop. If Newton does not converge, or the
-orbit is not periodic at the forcing period, the steady state is sought as the reference does
-(period by period, subharmonics up to 8 periods, else an average over 40 periods), still compiled.
+at a stop. If Newton's orbit is unstable by a period doubling (a real multiplier below -1), the
+stable orbit of twice the periods born there is sought by Newton too (:meth:`CompiledRig._doubled_orbit`).
+If Newton does not converge, or its orbit is unstable otherwise, the steady state is sought as the
+reference does (period by period, subharmonics up to 8 periods, else an average over 40 periods),
+still compiled.
 """
 
 from __future__ import annotations
@@ -58,24 +60,36 @@ the Fig. 8 grid 1e-4 calls unstable exactly the fluid model's four orbits at 1 m
 adds 0.5 mm, 1 Hz)."""
 
 
-DOUBLING_STEPS = (0.1, 0.3, 0.03)
+DOUBLING_STEPS = (0.03, 0.1, 0.3)
 """Distances from an orbit that lost its stability by period doubling, along the flip multiplier's
 eigenvector in units of each state's scale, from which Newton looks for the doubled orbit (in this
-order). At mount D's 2 mm p-p window (30.5-36 Hz) the doubled orbit lies 0.03-0.08 away: from 0.1 Newton
-converges in 4-7 iterations, from 0.03 or closer it falls back onto the unstable orbit, from 0.3 it
-fails."""
+order, after the estimate from ``DOUBLING_PROBE``). At mount D's 2 mm p-p window (30.5-36 Hz) the
+doubled orbit lies 0.03-0.08 away: from 0.1 Newton converges in 4-7 iterations, from 0.03 it mostly
+falls back onto the unstable orbit (10-16 periods), from 0.3 it fails; with the decoupler fixed the
+orbit lies about 0.04 away (33 Hz) and Newton converges from 0.03 only."""
 MODE_MISMATCH_RUNS = 2
 """Newton gives a start up when the run from it and from its next iterate both end the period in
 another contact state than they began in: the orbit sought has the plate elsewhere at the section
 (at 2 mm p-p the approximate model's plate leaves its stop just before t = 0 above 47 Hz), and the
 damped steps that keep the residual falling halve it per iteration, ten iterations of three runs for
-nothing; the next start (one period on, or another section) finds it."""
-DOUBLING_ITERATIONS = 6
+nothing; the next start (one period on, or another section) finds it. (The variational Newton's rule;
+the finite-difference Newton, kept as the independent check, runs its iterations as before.)"""
+DOUBLING_ITERATIONS = 8
 """Newton's iterations for a doubled orbit (it converges in 3-7 where it exists)."""
 DOUBLING_BUDGET_PERIODS = 60
-"""Periods the search for doubled orbits may spend at a point before it leaves the point to waiting
-(150 + 40 periods): at 1 mm p-p, 5 Hz (Fig. 7's point) the orbits double twice and the 4-period
-orbit's Newton fails, about 150 periods a try."""
+"""No new start of the search for doubled orbits once it has spent this many periods at a point (a
+start under way runs on: at 1 mm p-p, 5 Hz, Fig. 7's point, the orbits double twice and a failing
+4-period Newton costs about 150 periods); the point is then left to waiting (150 + 40 periods)."""
+SUBHARMONIC_ITERATIONS = 6
+"""Newton's iterations for the neighbour's subharmonic in a sweep: from the neighbour's orbit it
+converges in 3-5 where the orbit goes on (4 were too few at 2 mm p-p, 34 Hz); near the window's end it
+fails slowly (92 periods at 1 mm p-p, 39 Hz, with ten), and the period-1 orbit and its doubling are
+the next starts."""
+DOUBLING_PROBE = 0.03
+"""Where the normal form of the doubled map is probed (one plain run), in units of each state's scale
+along the flip's eigenvector; its estimate of the doubled orbit's distance is tried before
+``DOUBLING_STEPS``. (With the fixed decoupler at 2 mm p-p, 33 Hz, the orbit lies 0.042 away, and
+Newton fails from 0.1 and 0.3.)"""
 MAX_REPEAT_PERIODS = 8
 """The longest repeat shooting looks for, as the reference (subharmonics up to 8 periods)."""
 
@@ -117,10 +131,12 @@ class SteadyState:
     periods_integrated: int
     """Periods the integrator ran for this point, Newton's and the warm-up's included (the cost)."""
     method: str = "shooting"
-    """"shooting", or "waiting" when Newton failed or found an unstable orbit and the steady state was
-    found as the reference finds it (then there are no multipliers)."""
+    """"shooting" (a period-1 orbit, or past a period doubling an orbit of ``repeat_periods``), or
+    "waiting" when Newton failed or found an unstable orbit it could not follow and the steady state
+    was found as the reference finds it (then there are no multipliers)."""
     rejected_multiplier: float = float("nan")
-    """The largest multiplier of an unstable orbit Newton converged to and that was rejected."""
+    """The largest multiplier of an unstable orbit Newton converged to at this point and that was
+    rejected (NaN if none was: a sweep point that found its neighbour's doubled orbit directly)."""
     lowest_absolute_pressure_Pa: float = float("nan")
     """The lowest absolute pressure of any chamber over the record (256 samples per period; NaN for a
     model without chamber pressures): at or above 0 in a mount that can exist."""
@@ -288,13 +304,19 @@ class CompiledRig:
         elif initial is None:  # a new sweep
             self._history.clear()
         subharmonic, self._subharmonic = self._subharmonic, None
-        if initial is not None and subharmonic is not None and np.array_equal(subharmonic[0], initial[0]):
+        if (
+            initial is not None
+            and subharmonic is not None
+            and np.array_equal(subharmonic[0], initial[0])
+            and subharmonic[1] == initial[1]
+        ):
             # the neighbour repeats after m periods: first the m-period orbit from it
             attempts.insert(0, (0, subharmonic[2], 0.0, None))
         else:
             subharmonic = None
         done = 0
         for attempt, (warmup, repeat, phase, override) in enumerate(attempts):
+            looking_again = subharmonic is not None and attempt == 0
             for k in range(warmup):
                 z, mode, *_ = self.run(z, mode, freq_hz, amplitude, 1, done + k)
             done += warmup
@@ -302,15 +324,13 @@ class CompiledRig:
             if phase:
                 start, start_mode, *_ = self.run(z, mode, freq_hz, amplitude, phase, done)
             try:
-                found = self._newton(
-                    start, start_mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase
-                )
+                iterations = min(max_iterations, SUBHARMONIC_ITERATIONS) if looking_again else max_iterations
+                found = self._newton(start, start_mode, freq_hz, amplitude, repeat, scale, tolerance, iterations, phase)
             except OutOfGapError:
                 found = None
             if found is None:
                 continue
             z0, multipliers, iterations, last = found
-            looking_again = subharmonic is not None and attempt == 0
             if looking_again and self._repeats_sooner(last, repeat, scale, tolerance):
                 continue  # the subharmonic has merged into an orbit of fewer periods: found as such next
             state = self._record(z0, start_mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, True, last)
@@ -335,7 +355,8 @@ class CompiledRig:
                     del self._history[:-2]
                 elif repeat > 1:
                     self._history.clear()
-                    self._subharmonic = (state.state, state.mode, repeat)
+                    if not self._repeats_sooner(last, repeat, scale, tolerance):  # a true subharmonic
+                        self._subharmonic = (state.state, state.mode, repeat)
                 return replace(state, rejected_multiplier=rejected)
             if looking_again:
                 continue  # the neighbour's subharmonic is unstable here: the period-1 orbit next
@@ -384,32 +405,55 @@ class CompiledRig:
                 return None
             monodromy = jacobian + identity
             multipliers, vectors = np.linalg.eig(monodromy)
-            k = int(np.argmin(multipliers.real))
-            if not (multipliers[k].real < -1.0 and abs(multipliers[k].imag) < 1e-12):
+            flips = np.flatnonzero((np.abs(multipliers.imag) < 1e-12) & (multipliers.real < -1.0))
+            if flips.size == 0:
                 return None  # lost its stability otherwise (a fold, a torus): left to waiting
+            k = int(flips[np.argmax(np.abs(multipliers[flips]))])
             direction = vectors[:, k].real / np.abs(vectors[:, k].real).max()
             invariant = self.conserved(z0)
-            fell_back = 0.0  # the largest start that converged back onto z0: smaller ones would too
-            for size in DOUBLING_STEPS:
-                if self.periods_integrated - spent > DOUBLING_BUDGET_PERIODS:
-                    return None
-                if size <= fell_back:
-                    continue
+
+            def along(size, z0=z0, invariant=invariant, direction=direction):
+                """z0 moved ``size`` along the flip's eigenvector, in the gap, its invariant kept."""
                 trial = self._complete(z0, invariant)
                 trial[unknowns] += size * direction * u_scale
                 if mode == cc.FREE:
                     trial[gap_index] = min(max(trial[gap_index], 0.0), gap_top)
-                trial = self._complete(trial, invariant)
+                return self._complete(trial, invariant)
+
+            sizes = DOUBLING_STEPS
+            # The normal form of the doubled map along v: P^2(z0 + s v) - (z0 + s v) = (c s - d s^3) v,
+            # c = mu^2 - 1 from the monodromy; one plain run at s0 gives d, and the orbit lies at
+            # s = sqrt(c / d). Tried first, then the fixed sizes.
+            probe = along(DOUBLING_PROBE)
+            try:
+                end, end_mode, *_ = self.run(probe, mode, freq_hz, amplitude, 2 * repeat, phase)
+            except RuntimeError:
+                end_mode = -1
+            if end_mode == mode:
+                growth = ((end - probe)[unknowns] / u_scale) @ direction / (direction @ direction)
+                linear = (multipliers[k].real ** 2 - 1.0) * DOUBLING_PROBE
+                if linear - growth > 0.0:
+                    sizes = (DOUBLING_PROBE * np.sqrt(linear / (linear - growth)), *DOUBLING_STEPS)
+            fell_back = 0.0  # the largest start that converged back onto z0: smaller ones would too
+            for size in sizes:
+                if self.periods_integrated - spent > DOUBLING_BUDGET_PERIODS:
+                    return None
+                if size <= fell_back:
+                    continue
+                trial = along(size)
                 self._previous_jacobian = None  # see the docstring: no chord from M^2 - I
                 try:
                     found = self._newton(trial, mode, freq_hz, amplitude, 2 * repeat, scale, tolerance,
                                          min(max_iterations, DOUBLING_ITERATIONS), phase)  # fmt: skip
-                except OutOfGapError:
+                except RuntimeError:  # out of the gap, chattering, too stiff: no orbit from this start
                     found = None
-                if found is None or self._repeats_sooner(found[3], 2 * repeat, scale, tolerance):
+                if found is None:
                     continue
-                if np.abs((found[0] - z0)[unknowns] / u_scale).max() < 1e-3:
-                    fell_back = size  # back onto the orbit it started from: a larger step next
+                if (
+                    self._repeats_sooner(found[3], 2 * repeat, scale, tolerance)
+                    or np.abs((found[0] - z0)[unknowns] / u_scale).max() < 1e-3
+                ):
+                    fell_back = size  # back onto the orbit it started from: a larger start next
                     continue
                 mu = found[1]
                 mu = np.abs(mu[np.abs(mu - 1.0) >= NEUTRAL_TOLERANCE])
@@ -507,10 +551,13 @@ class CompiledRig:
         identity = np.eye(unknowns.size)
 
         def residual(state, exact):
-            """(r, its Jacobian or None, end mode) of the run from ``state``."""
+            """(r, its Jacobian or None, end mode) of the run from ``state``. Only a run with the
+            variational equations records the 256 samples a period (20-50 % of a plain run's cost):
+            Newton returns an orbit only from such a run at the orbit itself, whose samples are the
+            record; a plain run's are never used."""
             phi = np.eye(n) if exact else None
             end, end_mode, switches, loss, samples, modes = self.run(
-                state, mode, freq_hz, amplitude, repeat, phase, sample_t=sample_t, sensitivity=phi
+                state, mode, freq_hz, amplitude, repeat, phase, sample_t=sample_t if exact else None, sensitivity=phi
             )
             last.update(state=state, run=(end, switches, loss, modes, samples))
             r = (end[unknowns] - state[unknowns]) / u_scale

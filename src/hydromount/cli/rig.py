@@ -208,8 +208,9 @@ def add_waveform(sub) -> None:
         "--solver",
         choices=WAVEFORM_SOLVERS,
         default="shooting",
-        help="the steady state on the compiled integrator (Newton shooting, or waiting for the transient "
-        "where no stable period-1 orbit is found; default) or by the scipy reference that waits",
+        help="the steady state on the compiled integrator (Newton shooting, of the doubled orbit past "
+        "a period doubling, or waiting for the transient where Newton finds no stable orbit; default) "
+        "or by the scipy reference that waits",
     )
     csv_output(p)
     p.set_defaults(run=cmd_waveform)

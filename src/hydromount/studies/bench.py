@@ -6,7 +6,8 @@ on the same machine, so that a shared, noisy machine changes both sides alike:
 1. the Fig. 8 grid (fluid and approximate model, the config's amplitudes and frequencies), swept with
    the reference (scipy Radau, waiting for periodicity) and with each fast path (shooting, harmonic
    balance with the DLFT contact): seconds per point, the ratio to the reference, and the largest
-   deviation from it in |K*| and loss angle; and the same grid for the fluid model with its
+   deviation from it in |K*| and loss angle (over every point, and over the points where the
+   reference settled on a periodic state); and the same grid for the fluid model with its
    decoupler fixed, the smooth model, where the balance needs no contact;
 2. the cost of the fastest path for 50, 200 and 800 points (it should grow linearly);
 3. the whole pipeline, `snakemake --forceall`, in a copy of the repository with the fast and with the
@@ -83,6 +84,10 @@ def grid_benchmark(
             tables[solver] = table.set_index(["amplitude_pp_mm", "freq_hz"])
             say(f"  {label:12s} {solver:10s} {len(table)} points in {seconds[solver]:8.1f} s")
         reference = tables["reference"]
+        # Where the reference never repeated within its 150 periods it reports the average of 40 more:
+        # near a period doubling (mount D at 2 mm p-p, 31-36 Hz) that is a transient still growing
+        # into the doubled orbit (tests/test_period_doubling.py), no steady state to be held to.
+        settled = reference["periodic"].astype(bool)
         for solver in solvers:
             found = tables[solver]
             # a balance also finds unstable orbits (marked so by the integrator's multipliers, A20)
@@ -103,6 +108,13 @@ def grid_benchmark(
                     "max_loss_angle_difference_deg": float(
                         (found["loss_angle_deg"] - reference["loss_angle_deg"]).abs().max()
                     ),
+                    "max_rel_magnitude_difference_settled": float(
+                        (found["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1)[settled].abs().max()
+                    ),
+                    "max_loss_angle_difference_deg_settled": float(
+                        (found["loss_angle_deg"] - reference["loss_angle_deg"])[settled].abs().max()
+                    ),
+                    "unsettled_reference_points": int((~settled).sum()),
                     "unstable_points": int(unstable.sum()),
                     "undecided_points": int(undecided.sum()),  # the reference's, shooting's waiting ones
                     "max_rel_magnitude_difference_stable": float(

@@ -91,7 +91,8 @@ def check_waveform_mount(spec, mount_file) -> None:
 def steady_waveform(model, freq_hz: float, amplitude_pp_m: float, solver: str = "shooting") -> RigResult:
     """One repetition of the rig's steady state of a clearance ``model`` (:func:`rig_model`) at
     (f [Hz], X [m p-p]), 512 samples per period. "shooting": the compiled integrator's steady state
-    (Newton shooting, or waiting for the transient where Newton finds no stable period-1 orbit)."""
+    (Newton shooting, of the doubled orbit past a period doubling, or waiting for the transient
+    where Newton finds no stable orbit)."""
     if solver not in WAVEFORM_SOLVERS:
         raise ValueError(f"solver must be one of {WAVEFORM_SOLVERS}, got {solver!r}")
     if solver == "reference":
