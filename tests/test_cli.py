@@ -466,3 +466,43 @@ def test_bench_prints_ratios_and_deviations_on_a_small_grid(tmp_path, capsys):
     assert len(grid) == 9  # shooting, harmonic balance and the reference for each model
     assert (grid["max_rel_magnitude_difference"] < 5e-3).all()
     assert set(table.loc[table["benchmark"] == "scaling", "points"]) == {5, 20}
+
+
+def test_bench_records_a_fast_solver_that_fails_and_goes_on(monkeypatch):
+    """A fast path that raises somewhere on the grid (the harmonic balance of mount D at 1 Hz, 0.3 mm
+    p-p) is a row of the benchmark with its failure; the other solvers are timed and compared as
+    before. (The whole default grid's bench died on it.)"""
+    import numpy as np
+    import pandas as pd
+
+    from hydromount.studies import bench
+
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+        if solver == "harmonic_balance":
+            raise RuntimeError("harmonic balance did not converge at 1 Hz")
+        points = [(a * 1e3, f) for a in amplitudes_pp_m for f in freq_hz]
+        k = 1e5 * (1.0 + (0.001 if solver == "shooting" else 0.0))
+        table = pd.DataFrame(
+            {
+                "amplitude_pp_mm": [a for a, _ in points],
+                "freq_hz": [f for _, f in points],
+                "magnitude_N_per_m": k,
+                "loss_angle_deg": 5.0,
+                "stable": True,
+                "periodic": True,
+            }
+        )
+        return table, {"shooting": 0.5, "reference": 100.0}[solver]
+
+    monkeypatch.setattr(bench, "_sweep", fake_sweep)
+    monkeypatch.setattr(bench, "rig_model", lambda spec, amplitude: None)
+    monkeypatch.setattr(bench, "stiffness_sweep", lambda *args, **kwargs: None)
+    said = []
+    cases = {"fluid": (object(), ("shooting", "harmonic_balance", "reference"))}
+    table = bench.grid_benchmark(cases, np.array([1.0, 2.0]), [2e-3], say=said.append)
+    rows = table.set_index("solver")
+    assert "did not converge" in rows.loc["harmonic_balance", "failure"]
+    assert np.isnan(rows.loc["harmonic_balance", "ratio_to_reference"])
+    assert rows.loc["shooting", "ratio_to_reference"] == pytest.approx(200.0)
+    assert rows.loc["shooting", "max_rel_magnitude_difference"] == pytest.approx(1e-3)
+    assert any("harmonic_balance failed" in line for line in said)

@@ -59,7 +59,8 @@ def cmd_bench(args) -> None:
     print(tables["grid"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     paper = tables["grid"][tables["grid"]["model"].isin(["fluid", "approximate"])]
     fast = paper[paper["solver"] != "reference"]
-    best = fast.groupby("solver")["ratio_to_reference"].min()
+    # a solver that failed on one of the models (no ratio) cannot be the fastest on the slower one
+    best = fast.assign(ratio=fast["ratio_to_reference"].fillna(0.0)).groupby("solver")["ratio"].min()
     print(
         f"Fig. 8 models: the fastest path, {best.idxmax()}, is {best.max():.0f} times faster than the reference "
         "per point on the slower of the two models"

@@ -65,7 +65,10 @@ def grid_benchmark(
     cases: dict[str, tuple], freq_hz, amplitudes_pp_m, say: Callable[[str], None] = print
 ) -> pd.DataFrame:
     """Seconds per point and deviation from the reference for each model and solver (one row each).
-    ``cases`` maps a label to (mount spec, solvers), the solvers including "reference".
+    ``cases`` maps a label to (mount spec, solvers), the solvers including "reference". A fast solver
+    that fails somewhere on the grid (a RuntimeError: the harmonic balance of the cavitating mount D
+    does not converge at 1 Hz, 0.3 mm p-p) gets a row with its ``failure`` and no timing; the other
+    solvers go on. A failing reference ends the benchmark (there is nothing to compare with).
 
     What is timed is the steady-state solve of each point, the same for every solver: the models are
     built before any clock starts. The paper's reading of the approximate model takes its constants at
@@ -78,9 +81,16 @@ def grid_benchmark(
             rig_model(spec, amplitude)
         if "shooting" in solvers:  # compile (or load the compiled cache) before any clock starts
             stiffness_sweep(spec, freq_hz[:2], amplitudes_pp_m[:1], label, "shooting")
-        tables, seconds = {}, {}
+        tables, seconds, failures = {}, {}, {}
         for solver in solvers:
-            table, seconds[solver] = _sweep(spec, freq_hz, amplitudes_pp_m, solver, label)
+            try:
+                table, seconds[solver] = _sweep(spec, freq_hz, amplitudes_pp_m, solver, label)
+            except RuntimeError as exc:  # a fast path that fails somewhere is a result, not a crash
+                if solver == "reference":
+                    raise
+                failures[solver] = str(exc)
+                say(f"  {label:12s} {solver:10s} failed: {exc}")
+                continue
             tables[solver] = table.set_index(["amplitude_pp_mm", "freq_hz"])
             say(f"  {label:12s} {solver:10s} {len(table)} points in {seconds[solver]:8.1f} s")
         reference = tables["reference"]
@@ -89,6 +99,9 @@ def grid_benchmark(
         # into the doubled orbit (tests/test_period_doubling.py), no steady state to be held to.
         settled = reference["periodic"].astype(bool)
         for solver in solvers:
+            if solver in failures:
+                rows.append({"model": label, "solver": solver, "points": 0, "failure": failures[solver]})
+                continue
             found = tables[solver]
             # a balance also finds unstable orbits (marked so by the integrator's multipliers, A20)
             verdict = found["stable"].astype("boolean")
@@ -120,6 +133,7 @@ def grid_benchmark(
                     "max_rel_magnitude_difference_stable": float(
                         (stable["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs().max()
                     ),
+                    "failure": "",
                 }
             )
     return pd.DataFrame(rows)
