@@ -25,10 +25,12 @@
   paper's reading; k_1 the top chamber walls', with the fluid model's free gas) within 10 % and 5 deg at 58.4 %
   of the grid, up to 63.7 % apart (0.5 mm, 21 Hz); 18.1 % at 2 mm, 9.6 % at 3 mm. The estimate already holds the fluid model's free-plate phases, which the approximate
   model's own free plate adds again, most at 0.5-1 mm. The other readings: the describing-function b_ie
-  53.7 % (3 mm, 7 Hz), the fluid R_i(q) law 0.04 % (their rows; paper_notes.md, A16, A27)
+  53.7 % (3 mm, 7 Hz), the fluid R_i(q) law 0.48 % (their rows; 0.04 % but at 2 mm p-p, 31 Hz, where the
+  fluid model's 2-period orbit is found and the flow-law model's is not; paper_notes.md, A16, A20, A27)
 "Fig. 8 approximate (paper's reading) vs fluid model: largest loss-angle difference on the grid": >-
   not replicated: up to 52.9 deg (0.5 mm p-p, 16 Hz); 6.8 deg at 2 mm, 5.0 deg at 3 mm, for the reason of
-  the |K*| row. The describing-function b_ie gives 18.3 deg, the fluid R_i(q) law 0.03 deg (paper_notes.md, A27)
+  the |K*| row. The describing-function b_ie gives 18.3 deg, the fluid R_i(q) law 0.96 deg (0.03 deg but at 2 mm p-p,
+  31 Hz; paper_notes.md, A20, A27)
 "Fig. 8 approximate model with a describing-function b_ie vs fluid model: largest relative |K*| difference": >-
   not replicated, in a reading that is not the paper's (Table 5, b_ie at the track's resonance flow;
   paper_notes.md, A13): within 10 % and
