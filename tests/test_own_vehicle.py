@@ -53,7 +53,15 @@ def test_nominal_amplitude_is_found_where_the_deflection_grows_with_it():
 def test_nominal_amplitude_on_the_paper_vehicle_is_still_the_fixed_point(mount_name, deflection_grows):
     """With the describing-function b_ie the deflection falls with X (more b_ie, less deflection); in
     the paper's reading it grows (the estimate's k_1 softens with X), so the root lies above G(0)
-    (paper_notes.md, A18, A27)."""
+    (paper_notes.md, A18, A27).
+
+    The describing function's G is smooth: X = G(X) to 1e-9. The paper's reading's G at 26.8 mm p-p
+    carries the noise of its constants (15 shooting points, the fit, and the reading's iteration, which
+    there ends at the closest point it found, A27): measured once, G(X) - X jumps by about 6e-11 m
+    (2e-9 of X) between X and X + 1e-12 m, so a fixed point to 1e-9 is below what G resolves; since
+    shooting follows period doublings this failed after another test had run in the same process.
+    There the root is checked by the sign change of X - G(X) 1e-8 m (4e-7 of X) either side of it,
+    which a wrong root or a jump of G would fail."""
     from hydromount.studies.vehicle_spectra import nominal_mount_amplitude_pp_m
 
     vehicle, spec = load_vehicle(VEHICLE_FILE), load_mount(PARAMS / mount_name)
@@ -62,7 +70,12 @@ def test_nominal_amplitude_on_the_paper_vehicle_is_still_the_fixed_point(mount_n
     at_rest = _deflection_pp_m(vehicle, spec, force, 0.0)
     print(f"{mount_name}: G(0) = {at_rest * 1e3:.3f} mm, X = {nominal * 1e3:.3f} mm p-p")
     assert (nominal > at_rest) == deflection_grows
-    assert nominal == pytest.approx(_deflection_pp_m(vehicle, spec, force, nominal), rel=1e-9)
+    if not deflection_grows:
+        assert nominal == pytest.approx(_deflection_pp_m(vehicle, spec, force, nominal), rel=1e-9)
+    else:
+        step = 1e-8
+        assert _deflection_pp_m(vehicle, spec, force, nominal - step) > nominal - step
+        assert _deflection_pp_m(vehicle, spec, force, nominal + step) < nominal + step
 
 
 def test_no_nominal_amplitude_is_a_one_line_error(tmp_path, capsys, monkeypatch):
