@@ -125,3 +125,41 @@ def test_a_sweep_stays_on_the_free_plate_orbit_the_reference_finds():
     found = table.loc[table["freq_hz"] == 10.0]
     stiffness = complex(found["re_N_per_m"].iloc[0], found["im_N_per_m"].iloc[0])
     assert abs(stiffness / reference - 1) < 1e-6
+
+
+def test_a_stiff_mode_does_not_make_a_stable_orbit_unstable():
+    """The paper's approximate model at 0.3 mm p-p, 1 Hz: the plate never reaches a stop, and its fast
+    mode has long decayed, so the explicit integrator's steps are bound by that mode's stability, not
+    by accuracy. The derivative of the plain run's discrete map (Newton's Jacobian, steps as the
+    state's error control chose them) then has a multiplier above 1 along the mode (measured 2.2-2.6,
+    with the first step as a sweep leaves it), which made shooting call the orbit unstable and wait
+    (0.3 mm, 1-3 Hz of Fig. 8). With the sensitivities in the step-size control the monodromy is the
+    flow's, as central differences at rtol 1e-12 give it, and shooting keeps its orbit as stable."""
+    from hydromount.analysis.approximate_estimate import rig_model as estimated_rig_model
+
+    amplitude_pp_m, freq_hz = 0.3e-3, 1.0
+    model = estimated_rig_model(load_mount("params/mount_D_approximate.yaml"), amplitude_pp_m)
+    rig = CompiledRig(model)
+    orbit = rig.steady_state(freq_hz, amplitude_pp_m)
+    assert orbit.method == "shooting" and orbit.stable, (orbit.method, orbit.largest_multiplier)
+    amplitude = 0.5 * amplitude_pp_m
+    n = rig.n_periodic
+    z0 = np.concatenate([orbit.state, [0.0, 0.0]])
+    z0[n:] = 0.0
+    mode = cc.MODE_CODES[orbit.mode]
+
+    def largest(phi):
+        mu = np.linalg.eigvals(phi)
+        return np.abs(mu[np.abs(mu - 1.0) >= 1e-3]).max()
+
+    plain, controlled = np.eye(n), np.eye(n)
+    rig._h = 1e-4  # a first step a sweep leaves: the check below must have something to correct
+    rig.run(z0, mode, freq_hz, amplitude, 1, sensitivity=plain)
+    assert largest(plain) > 1.0  # the noise along the stiff mode (else this case tests nothing)
+    rig.run(z0, mode, freq_hz, amplitude, 1, sensitivity=controlled, controlled=True)
+    numeric = _period_map_sensitivity(CompiledRig(model, rtol=1e-12), z0, mode, freq_hz, amplitude, 1e-6)
+    scale = model.state_scale(amplitude)[:n]
+    scaled = lambda m: m * scale[None, :] / scale[:, None]  # noqa: E731
+    size = np.abs(scaled(numeric)).max()
+    assert np.abs(scaled(controlled) - scaled(numeric)).max() < 2e-4 * max(size, 1.0)
+    assert largest(controlled) < 1e-2 and largest(numeric) < 1e-2

@@ -214,7 +214,7 @@ def integrate(
     no_sensitivity = np.zeros((0, 0))
     return integrate_sensitivity(
         system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t0, t1, z0, mode0, rtol, atol, h0,
-        sample_t, samples, sample_modes, max_switches, loss_index, max_steps, no_sensitivity,
+        sample_t, samples, sample_modes, max_switches, loss_index, max_steps, no_sensitivity, False,
     )  # fmt: skip
 
 
@@ -299,13 +299,17 @@ def _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, 
 def integrate_sensitivity(
     system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx,
     t0, t1, z0, mode0, rtol, atol, h0, sample_t, samples, sample_modes, max_switches, loss_index, max_steps, phi,
+    control,
 ):  # fmt: skip
     """:func:`integrate`, and with it (the rig only) the sensitivity of the mount's periodic states,
     ``phi`` (n x n, in place: on entry d z(t0) / d z0, usually the identity, on exit d z(t1) / d z0;
     n = 0 for none). The variational equation phi' = J phi (J the law's analytic Jacobian) runs through
-    the same Runge-Kutta stages as the state, once a step is accepted: the derivative of the discrete
-    step, so it carries no noise of the step-size control, and stays stable wherever the state's step
-    is. Its value at an event comes from its own Hermite interpolant, and it jumps there by the saltation
+    the same Runge-Kutta stages as the state: with ``control`` False, once a step is accepted, so that
+    the steps are the plain run's and phi is the exact derivative of that discrete map, free of the
+    step-size control's noise (Newton's Jacobian); with ``control`` True its own error estimate takes
+    part in each step's acceptance too, which makes phi the flow's monodromy also where the state's
+    steps are limited by stability, not accuracy (see the body; the multipliers that decide
+    stability). Its value at an event comes from its own Hermite interpolant, and it jumps there by the saltation
     matrix (:func:`_saltation`). Over one period from a periodic state, phi is the monodromy matrix."""
     n_z = z0.shape[0]
     n_s = phi.shape[0]
@@ -368,11 +372,8 @@ def integrate_sensitivity(
             scale = atol[i] + rtol * max(abs(z[i]), abs(z_new[i]))
             error += (h * e / scale) ** 2
         error = np.sqrt(error / n_z)
-        if not error <= 1.0:  # a NaN estimate is a rejected step too
-            h *= max(0.2, 0.9 * error**-0.2)
-            continue
-        t_new = t + h
-        if n_s > 0:  # the sensitivities through the accepted step's stages; phi_stage ends as phi(t_new)
+        if n_s > 0 and error <= 1.0:
+            # The sensitivities through the step's stages (phi_stage ends as phi(t + h)).
             for stage in range(1, 7):
                 for i in range(n_s):
                     for j in range(n_s):
@@ -384,6 +385,27 @@ def integrate_sensitivity(
                             for j in range(n_s):
                                 phi_stage[i, j] += weight * dphi[r, i, j]
                 _jacobian_times(law, p, drive, t + _C[stage] * h, stage_z[stage], mode, phi_stage, dphi[stage])
+        if n_s > 0 and control and error <= 1.0:
+            # phi's own error estimate in the step's acceptance (as CVODES's errconS). Where the step
+            # size is limited by stability, not accuracy (a stiff mode the state has long forgotten, as
+            # the free plate's at 1-3 Hz), the state's control lets the steps straddle the stability
+            # limit, and the discrete step's derivative along that mode grows or shrinks by chance
+            # (largest multiplier 2.2-2.6 instead of about 0 at 0.3 mm p-p, 1 Hz: an unstable verdict
+            # for a stable orbit). In units of each state's scale (atol), like the state's own error.
+            error_phi = 0.0
+            for i in range(n_s):
+                for j in range(n_s):
+                    ratio = atol[j] / atol[i]
+                    e = 0.0
+                    for r in range(7):
+                        e += _E[r] * dphi[r, i, j]
+                    size = max(abs(phi[i, j]), abs(phi_stage[i, j])) * ratio
+                    error_phi += (h * e * ratio / (rtol * (1.0 + size))) ** 2
+            error = max(error, np.sqrt(error_phi / (n_s * n_s)))
+        if not error <= 1.0:  # a NaN estimate is a rejected step too
+            h *= max(0.2, 0.9 * error**-0.2)
+            continue
+        t_new = t + h
         # Event in this step? A plate released at a stop starts exactly on it (a0 or b0 == 0): then it
         # is an event only if the step ends beyond the stop again, having left it in between.
         a0, b0 = _event_value(system, law, p, idx, z, mode)
@@ -540,7 +562,7 @@ def warm_up() -> None:
             if system == RIG:
                 integrate_sensitivity(system, law, p, drive, one, one, np.ones(1), np.ones(1), one, idx, 0.0, 1e-4, z,
                                       FREE, 1e-6, np.ones(n_z), 0.0, sample_t, samples, modes, 10, -1, 10**6,
-                                      np.eye(n_mount - 2))  # fmt: skip
+                                      np.eye(n_mount - 2), True)  # fmt: skip
         states, xs = np.zeros((2, n_mount)), np.zeros(2)
         rates_at_samples(law, p, states, FREE, xs, xs, np.zeros((2, n_mount)))
         forces_at_samples(law, p, states, xs, xs, np.zeros(2))

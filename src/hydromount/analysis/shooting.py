@@ -99,6 +99,12 @@ the period (one run gives both, exact to the integration's accuracy), or by fini
 whole periods (one run per unknown; kept as the independent check of the first)."""
 
 
+def _unstable(multipliers: np.ndarray) -> bool:
+    """Whether a non-neutral multiplier lies on or outside the unit circle."""
+    mu = np.abs(multipliers[np.abs(multipliers - 1.0) >= NEUTRAL_TOLERANCE])
+    return bool(mu.size and mu.max() >= 1.0)
+
+
 class _NoJacobian(Exception):
     """The variational equations gave no finite Jacobian (a grazing switch)."""
 
@@ -203,12 +209,14 @@ class CompiledRig:
         return self.rtol * np.concatenate([scale, [force * period_s, force * period_s]])
 
     def run(self, z0, mode: int, freq_hz: float, amplitude_m: float, periods: float, t0_periods: float = 0,
-            sample_t=None, sensitivity=None):  # fmt: skip
+            sample_t=None, sensitivity=None, controlled: bool = False):  # fmt: skip
         """Integrate ``periods`` periods from t = ``t0_periods`` periods (either may be fractional:
         a Poincare section at another phase); returns (z, mode, switches, impact loss, samples, sample
         modes). ``sample_t`` are times relative to the start. ``sensitivity`` (n_periodic x n_periodic,
         in place): d z / d z0 of the periodic states, carried by the variational equations
-        (:func:`hydromount.analysis.compiled.integrate_sensitivity`)."""
+        (:func:`hydromount.analysis.compiled.integrate_sensitivity`); ``controlled``: their error takes
+        part in the step-size control (the flow's monodromy also where the steps are stability-bound;
+        otherwise the plain run's steps and the exact derivative of its discrete map)."""
         omega = 2 * np.pi * freq_hz
         period = 1.0 / freq_hz
         drive = np.array([amplitude_m, omega])
@@ -226,7 +234,7 @@ class CompiledRig:
         if sensitivity is None:
             z, mode, h, switches, loss, status = cc.integrate(*args)
         else:
-            z, mode, h, switches, loss, status = cc.integrate_sensitivity(*args, sensitivity)
+            z, mode, h, switches, loss, status = cc.integrate_sensitivity(*args, sensitivity, controlled)
         if status == 1:
             raise SwitchingError(
                 f"more than {self.max_switches} decoupler switches per period at {freq_hz:g} Hz; "
@@ -333,6 +341,7 @@ class CompiledRig:
             z0, multipliers, iterations, last = found
             if looking_again and self._repeats_sooner(last, repeat, scale, tolerance):
                 continue  # the subharmonic has merged into an orbit of fewer periods: found as such next
+            multipliers = self._confirmed(z0, start_mode, freq_hz, amplitude, repeat, scale, phase, multipliers)
             state = self._record(z0, start_mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, True, last)
             rejected = float("nan")
             if not state.stable:
@@ -455,10 +464,9 @@ class CompiledRig:
                 ):
                     fell_back = size  # back onto the orbit it started from: a larger start next
                     continue
-                mu = found[1]
-                mu = np.abs(mu[np.abs(mu - 1.0) >= NEUTRAL_TOLERANCE])
-                if mu.size == 0 or mu.max() < 1.0:
-                    return found[0], 2 * repeat, found
+                mu = self._confirmed(found[0], mode, freq_hz, amplitude, 2 * repeat, scale, phase, found[1])
+                if not _unstable(mu):
+                    return found[0], 2 * repeat, (found[0], mu, *found[2:])
                 break  # unstable: it may double again
             else:
                 return None
@@ -515,7 +523,48 @@ class CompiledRig:
         if found is None:
             return None
         z0, multipliers, iterations, last = found
+        multipliers = self._confirmed(z0, mode, freq_hz, amplitude, 1, scale, section_periods, multipliers)
         return self._record(z0, mode, freq_hz, amplitude_pp_m, 1, multipliers, iterations, True, last)
+
+    def _scaled_jacobian(self, phi, state, unknowns, u_scale):
+        """d r / d (z_i / scale_i), r = (P(z) - z)[unknowns] / scale[unknowns], from phi = d P / d z0 of
+        the periodic states at ``state``: the dependent state's share by the chain rule (d z_d / d z_i
+        = -(dI/dz_i) / (dI/dz_d), I the conserved quantity)."""
+        columns = phi[:, unknowns]
+        dependent = self.model.dependent_state
+        if dependent is not None:
+            gradient = self.model.conserved_gradient(state[: self.n_mount])
+            columns = columns - np.outer(phi[:, dependent], gradient[unknowns] / gradient[dependent])
+        return columns[unknowns] * u_scale[None, :] / u_scale[:, None] - np.eye(unknowns.size)
+
+    def _confirmed(self, z0, mode, freq_hz, amplitude, repeat, scale, phase, multipliers):
+        """The multipliers of Newton's orbit ``z0``, an unstable verdict checked. Newton's Jacobian is
+        the derivative of the plain run's discrete map. Where that run's steps are bound by stability,
+        not accuracy (a stiff mode the state has long forgotten: the approximate model's free plate at
+        0.3 mm p-p, 1-3 Hz), its multiplier along the mode is noise (2.2-2.6 there), not the flow's
+        (about 0). So an unstable verdict is checked by the monodromy from one run whose step-size
+        control includes the sensitivities' error (``controlled``), and that run's multipliers, and
+        Jacobian for a period doubling's eigenvector, are the orbit's. A stable verdict stands as it
+        is: the noise along a stiff mode cannot hide a multiplier outside the circle elsewhere. The
+        run does not change the next run's first step, nor the orbit's record."""
+        if self.jacobian != "variational" or not _unstable(multipliers):
+            return multipliers
+        unknowns = self._unknowns(mode)
+        phi = np.eye(self.n_periodic)
+        step = self._h
+        start = z0.copy()
+        start[self.n_periodic :] = 0.0
+        try:
+            self.run(start, mode, freq_hz, amplitude, repeat, phase, sensitivity=phi, controlled=True)
+        except RuntimeError:
+            return multipliers
+        finally:
+            self._h = step
+        jacobian = self._scaled_jacobian(phi, start, unknowns, scale[unknowns])
+        if not np.all(np.isfinite(jacobian)):
+            return multipliers
+        self._orbit_jacobian = (mode, repeat, jacobian)
+        return np.linalg.eigvals(jacobian + np.eye(unknowns.size))
 
     def _newton(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase=0.0):
         """Newton on the period map from ``z`` in ``mode``: (orbit state, Floquet multipliers, iterations,
@@ -545,7 +594,6 @@ class CompiledRig:
         invariant = self.conserved(z)
         sample_t = repeat * np.arange(256 * repeat) / (256 * repeat * freq_hz)
         gap_index, gap_top = self.model.gap_state, self.model.gap_state_top
-        dependent = self.model.dependent_state
         last = {}
         u_scale = scale[unknowns]
         identity = np.eye(unknowns.size)
@@ -563,12 +611,7 @@ class CompiledRig:
             r = (end[unknowns] - state[unknowns]) / u_scale
             if not exact:
                 return r, None, end_mode
-            columns = phi[:, unknowns]
-            if dependent is not None:
-                gradient = self.model.conserved_gradient(state[: self.n_mount])
-                columns = columns - np.outer(phi[:, dependent], gradient[unknowns] / gradient[dependent])
-            # d r / d (z_i / scale_i), r = (P(z) - z)[unknowns] / scale[unknowns]
-            jacobian = columns[unknowns] * u_scale[None, :] / u_scale[:, None] - identity
+            jacobian = self._scaled_jacobian(phi, state, unknowns, u_scale)
             if not np.all(np.isfinite(jacobian)):
                 raise _NoJacobian  # a grazing switch (the saltation's rate ~ 0): nothing to steer by
             return r, jacobian, end_mode
