@@ -506,3 +506,52 @@ def test_bench_records_a_fast_solver_that_fails_and_goes_on(monkeypatch):
     assert rows.loc["shooting", "ratio_to_reference"] == pytest.approx(200.0)
     assert rows.loc["shooting", "max_rel_magnitude_difference"] == pytest.approx(1e-3)
     assert any("harmonic_balance failed" in line for line in said)
+
+
+def test_bench_times_each_amplitude_column_from_the_same_runs(monkeypatch):
+    """With more than one amplitude each column gets its own rows (seconds, ratio and deviations of
+    that column's points), and the whole grid's row is their sum: the 2 mm p-p column's ratio of
+    issue 13 comes from the same run as the whole grid's."""
+    import numpy as np
+    import pandas as pd
+
+    from hydromount.studies import bench
+
+    cost = {("shooting", 1e-3): 0.5, ("shooting", 2e-3): 2.0, ("reference", 1e-3): 100.0, ("reference", 2e-3): 100.0}
+
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+        (amplitude,) = amplitudes_pp_m
+        off = 0.002 if (solver, amplitude) == ("shooting", 2e-3) else 0.0
+        table = pd.DataFrame(
+            {
+                "amplitude_pp_mm": amplitude * 1e3,
+                "freq_hz": freq_hz,
+                "magnitude_N_per_m": 1e5 * (1.0 + off),
+                "loss_angle_deg": 5.0,
+                "stable": True,
+                "periodic": True,
+            }
+        )
+        return table, cost[solver, amplitude]
+
+    monkeypatch.setattr(bench, "_sweep", fake_sweep)
+    monkeypatch.setattr(bench, "rig_model", lambda spec, amplitude: None)
+    monkeypatch.setattr(bench, "stiffness_sweep", lambda *args, **kwargs: None)
+    cases = {"fluid": (object(), ("shooting", "reference"))}
+    table = bench.grid_benchmark(cases, np.array([1.0, 2.0, 3.0]), [1e-3, 2e-3], say=lambda line: None)
+    shooting = table[table["solver"] == "shooting"].set_index("amplitude_pp_mm", drop=False)
+    whole = shooting[shooting["amplitude_pp_mm"].isna()].iloc[0]
+    assert whole["points"] == 6 and whole["ratio_to_reference"] == pytest.approx(200.0 / 2.5)
+    assert whole["max_rel_magnitude_difference"] == pytest.approx(0.002)
+    column = shooting[shooting["amplitude_pp_mm"] == 2.0].iloc[0]
+    assert column["points"] == 3 and column["ratio_to_reference"] == pytest.approx(50.0)
+    assert column["max_rel_magnitude_difference"] == pytest.approx(0.002)
+    assert shooting[shooting["amplitude_pp_mm"] == 1.0].iloc[0]["max_rel_magnitude_difference"] == 0.0
+
+
+def test_bench_refuses_an_unknown_model_before_any_work(capsys):
+    """``--models`` names only the bench's cases; a typo is a usage error naming the option and the
+    models there are, before any sweep runs."""
+    assert main(["bench", "--models", "fluid", "aproximate"]) == 2
+    err = capsys.readouterr().err
+    assert "--models" in err and "aproximate" in err and "fluid_fixed" in err

@@ -53,18 +53,24 @@ def cmd_bench(args) -> None:
         mounts, cases, freq_hz, amplitudes = fig8_benchmark_cases(config, args.amplitude_pp_mm, args.freq_step_hz)
     except (KeyError, TypeError, ValueError) as exc:
         raise UsageError(f"{args.config}: fig8/mounts: {exc}") from None
+    if args.models:
+        unknown = sorted(set(args.models) - set(cases))
+        if unknown:
+            raise UsageError(f"--models: unknown {', '.join(unknown)}; the models are {', '.join(cases)}")
+        cases = {label: case for label, case in cases.items() if label in args.models}
     pd.set_option("display.width", 160)
     print(f"Fig. 8 grid: {len(amplitudes)} amplitudes x {len(freq_hz)} frequencies per model")
-    tables = {"grid": grid_benchmark(cases, freq_hz, amplitudes)}
+    grid = grid_benchmark(cases, freq_hz, amplitudes)
+    whole, columns = grid[grid["amplitude_pp_mm"].isna()], grid[grid["amplitude_pp_mm"].notna()]
+    tables = {"grid": whole.drop(columns="amplitude_pp_mm")}
     print(tables["grid"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
-    paper = tables["grid"][tables["grid"]["model"].isin(["fluid", "approximate"])]
-    fast = paper[paper["solver"] != "reference"]
-    # a solver that failed on one of the models (no ratio) cannot be the fastest on the slower one
-    best = fast.assign(ratio=fast["ratio_to_reference"].fillna(0.0)).groupby("solver")["ratio"].min()
-    print(
-        f"Fig. 8 models: the fastest path, {best.idxmax()}, is {best.max():.0f} times faster than the reference "
-        "per point on the slower of the two models"
-    )
+    _print_fastest(whole, "the whole grid")
+    if len(columns):
+        tables["grid_by_amplitude"] = columns
+        print("each amplitude's column (the same runs):")
+        print(columns.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+        for amplitude, column in columns.groupby("amplitude_pp_mm"):
+            _print_fastest(column, f"the {amplitude:g} mm p-p column")
     print("cost of the fastest path against the number of points (fluid, 2 mm p-p):")
     tables["scaling"] = scaling_benchmark(mounts["fluid"], counts=tuple(args.scaling_points or SCALING_POINTS))
     print(tables["scaling"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
@@ -74,6 +80,21 @@ def cmd_bench(args) -> None:
         print(tables["pipeline"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
     if args.out:
         write_csv(pd.concat([t.assign(benchmark=name) for name, t in tables.items()], ignore_index=True), args.out)
+
+
+def _print_fastest(table, where: str) -> None:
+    """The fastest path on the slower of the paper's two Fig. 8 models (the ratio that issue 13 asks
+    to be 500), if both were benched."""
+    paper = table[table["model"].isin(["fluid", "approximate"])]
+    fast = paper[paper["solver"] != "reference"]
+    if fast.empty or paper["model"].nunique() < 2:
+        return
+    # a solver that failed on one of the models (no ratio) cannot be the fastest on the slower one
+    best = fast.assign(ratio=fast["ratio_to_reference"].fillna(0.0)).groupby("solver")["ratio"].min()
+    print(
+        f"Fig. 8 models, {where}: the fastest path, {best.idxmax()}, is {best.max():.0f} times faster than the "
+        "reference per point on the slower of the two models"
+    )
 
 
 def cmd_replicate(args) -> None:
@@ -133,6 +154,10 @@ def add_bench(sub) -> None:
     p.add_argument("--config", default="config/config.yaml", help="pipeline config (default: %(default)s)")
     p.add_argument("--amplitude-pp-mm", type=float, action="append", help="amplitudes (default: the config's)")
     p.add_argument("--freq-step-hz", type=float, help="frequency step (default: the config's)")
+    p.add_argument(
+        "--models", nargs="+", metavar="MODEL",
+        help="only these of fluid, approximate and fluid_fixed (default: all three)",
+    )  # fmt: skip
     p.add_argument(
         "--scaling-points", type=int, action="append",
         help="grid sizes of the cost-against-points benchmark (repeat; default: 50, 200 and 800)",

@@ -64,8 +64,10 @@ def fig8_benchmark_cases(config: dict, amplitudes_pp_mm=None, freq_step_hz=None)
 def grid_benchmark(
     cases: dict[str, tuple], freq_hz, amplitudes_pp_m, say: Callable[[str], None] = print
 ) -> pd.DataFrame:
-    """Seconds per point and deviation from the reference for each model and solver (one row each).
-    ``cases`` maps a label to (mount spec, solvers), the solvers including "reference". A fast solver
+    """Seconds per point and deviation from the reference for each model and solver (one row each,
+    ``amplitude_pp_mm`` NaN), and with more than one amplitude the same for each amplitude's column
+    (a row each, ``amplitude_pp_mm`` set; from the same runs: each amplitude is its own sweep and
+    clock). ``cases`` maps a label to (mount spec, solvers), the solvers including "reference". A fast solver
     that fails somewhere on the grid (a RuntimeError: the harmonic balance of the cavitating mount D
     does not converge at 1 Hz, 0.3 mm p-p) gets a row with its ``failure`` and no timing; the other
     solvers go on. A failing reference ends the benchmark (there is nothing to compare with).
@@ -75,68 +77,76 @@ def grid_benchmark(
     each amplitude from a quasi-linear estimate of the fluid model (15 fluid-model points by shooting,
     cached per amplitude in the process); made inside the first solver's sweep, it was charged to
     that solver alone, at every amplitude after the first (the compile warm-up made the first)."""
-    rows = []
+    rows, by_amplitude = [], []
     for label, (spec, solvers) in cases.items():
         for amplitude in amplitudes_pp_m:  # the approximate model's estimates (cached), outside the clocks
             rig_model(spec, amplitude)
         if "shooting" in solvers:  # compile (or load the compiled cache) before any clock starts
             stiffness_sweep(spec, freq_hz[:2], amplitudes_pp_m[:1], label, "shooting")
-        tables, seconds, failures = {}, {}, {}
+        tables, columns, seconds, failures = {}, {}, {}, {}
         for solver in solvers:
-            try:
-                table, seconds[solver] = _sweep(spec, freq_hz, amplitudes_pp_m, solver, label)
+            try:  # amplitude by amplitude (each its own sweep in frequency, as in one): the columns' cost
+                parts = [_sweep(spec, freq_hz, [amplitude], solver, label) for amplitude in amplitudes_pp_m]
             except RuntimeError as exc:  # a fast path that fails somewhere is a result, not a crash
                 if solver == "reference":
                     raise
                 failures[solver] = str(exc)
                 say(f"  {label:12s} {solver:10s} failed: {exc}")
                 continue
-            tables[solver] = table.set_index(["amplitude_pp_mm", "freq_hz"])
-            say(f"  {label:12s} {solver:10s} {len(table)} points in {seconds[solver]:8.1f} s")
+            columns[solver] = [table.set_index(["amplitude_pp_mm", "freq_hz"]) for table, _ in parts]
+            tables[solver] = pd.concat(columns[solver])
+            seconds[solver] = [spent for _, spent in parts]
+            say(f"  {label:12s} {solver:10s} {len(tables[solver])} points in {sum(seconds[solver]):8.1f} s")
         reference = tables["reference"]
-        # Where the reference never repeated within its 150 periods it reports the average of 40 more:
-        # near a period doubling (mount D at 2 mm p-p, 31-36 Hz) that is a transient still growing
-        # into the doubled orbit (tests/test_period_doubling.py), no steady state to be held to.
-        settled = reference["periodic"].astype(bool)
         for solver in solvers:
             if solver in failures:
                 rows.append({"model": label, "solver": solver, "points": 0, "failure": failures[solver]})
                 continue
-            found = tables[solver]
-            # a balance also finds unstable orbits (marked so by the integrator's multipliers, A20)
-            verdict = found["stable"].astype("boolean")
-            unstable, undecided = verdict.eq(False).fillna(False), verdict.isna()
-            stable = found[verdict.eq(True).fillna(False)]
-            rows.append(
-                {
-                    "model": label,
-                    "solver": solver,
-                    "points": len(found),
-                    "seconds": seconds[solver],
-                    "s_per_point": seconds[solver] / len(found),
-                    "ratio_to_reference": seconds["reference"] / seconds[solver],
-                    "max_rel_magnitude_difference": float(
-                        (found["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs().max()
-                    ),
-                    "max_loss_angle_difference_deg": float(
-                        (found["loss_angle_deg"] - reference["loss_angle_deg"]).abs().max()
-                    ),
-                    "max_rel_magnitude_difference_settled": float(
-                        (found["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1)[settled].abs().max()
-                    ),
-                    "max_loss_angle_difference_deg_settled": float(
-                        (found["loss_angle_deg"] - reference["loss_angle_deg"])[settled].abs().max()
-                    ),
-                    "unsettled_reference_points": int((~settled).sum()),
-                    "unstable_points": int(unstable.sum()),
-                    "undecided_points": int(undecided.sum()),  # the reference's, shooting's waiting ones
-                    "max_rel_magnitude_difference_stable": float(
-                        (stable["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs().max()
-                    ),
-                    "failure": "",
-                }
-            )
-    return pd.DataFrame(rows)
+            rows.append(_comparison(label, solver, tables[solver], reference, sum(seconds[solver]),
+                                    sum(seconds["reference"])))  # fmt: skip
+            if len(amplitudes_pp_m) > 1:
+                for k, amplitude in enumerate(amplitudes_pp_m):
+                    row = _comparison(label, solver, columns[solver][k], columns["reference"][k], seconds[solver][k],
+                                      seconds["reference"][k])  # fmt: skip
+                    by_amplitude.append({**row, "amplitude_pp_mm": amplitude * 1e3})
+    table = pd.DataFrame(rows)
+    table["amplitude_pp_mm"] = np.nan
+    return pd.concat([table, pd.DataFrame(by_amplitude)], ignore_index=True)
+
+
+def _comparison(label: str, solver: str, found: pd.DataFrame, reference: pd.DataFrame, seconds: float,
+                reference_seconds: float) -> dict:  # fmt: skip
+    """One row of :func:`grid_benchmark`: ``found`` against ``reference`` (indexed alike)."""
+    reference = reference.loc[found.index]
+    # Where the reference never repeated within its 150 periods it reports the average of 40 more:
+    # near a period doubling (mount D at 2 mm p-p, 31-36 Hz) that is a transient still growing
+    # into the doubled orbit (tests/test_period_doubling.py), no steady state to be held to.
+    settled = reference["periodic"].astype(bool)
+    # a balance also finds unstable orbits (marked so by the integrator's multipliers, A20)
+    verdict = found["stable"].astype("boolean")
+    unstable, undecided = verdict.eq(False).fillna(False), verdict.isna()
+    stable = found[verdict.eq(True).fillna(False)]
+    magnitude = (found["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs()
+    angle = (found["loss_angle_deg"] - reference["loss_angle_deg"]).abs()
+    return {
+        "model": label,
+        "solver": solver,
+        "points": len(found),
+        "seconds": seconds,
+        "s_per_point": seconds / len(found),
+        "ratio_to_reference": reference_seconds / seconds,
+        "max_rel_magnitude_difference": float(magnitude.max()),
+        "max_loss_angle_difference_deg": float(angle.max()),
+        "max_rel_magnitude_difference_settled": float(magnitude[settled].max()),
+        "max_loss_angle_difference_deg_settled": float(angle[settled].max()),
+        "unsettled_reference_points": int((~settled).sum()),
+        "unstable_points": int(unstable.sum()),
+        "undecided_points": int(undecided.sum()),  # the reference's, shooting's waiting ones
+        "max_rel_magnitude_difference_stable": float(
+            (stable["magnitude_N_per_m"] / reference.loc[stable.index, "magnitude_N_per_m"] - 1).abs().max()
+        ),
+        "failure": "",
+    }
 
 
 def scaling_benchmark(mount_file: Path, counts=(50, 200, 800), amplitude_pp_m: float = 2e-3, solver: str = "shooting"):
