@@ -28,46 +28,29 @@ def built(tmp_path_factory) -> Path:
     """The whole pipeline (`rule all`) and its report, run once in a temporary copy of the repository.
 
     Shared by tests/test_pipeline.py, test_figure_data.py and test_report_browser.py, and by both
-    workers of `make test` (-n 2): pytest-xdist's loadgroup here spreads even one xdist_group over
-    both workers, so the first worker to get here builds under a file lock in the run's shared
-    temporary folder and the other waits for it and reuses the build (a failed build is reported
-    to both without running twice).
+    workers of `make test` (-n 2, :func:`repo_copy.build_once`).
     """
-    import fcntl
-
-    from repo_copy import copy_repo, snakemake
+    from repo_copy import build_once, snakemake
 
     existing = os.environ.get("HYDROMOUNT_TEST_BUILT")
     if existing:  # a build made before (a copy of the repository after `make all`), to iterate on these tests
         return Path(existing).resolve()
-    shared = tmp_path_factory.getbasetemp().parent  # one folder for all workers of this run
-    workdir = shared / "pipeline" / "repo"
-    done, failed = shared / "pipeline" / "built", shared / "pipeline" / "failed"
-    with open(shared / "pipeline.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
-        if failed.exists():
-            pytest.fail(f"the pipeline build failed (in another worker):\n{failed.read_text()}")
-        if done.exists():
-            return workdir
-        copy_repo(workdir)
-        # tests/config_ci.yaml holds CI overrides (none at present: the full pipeline takes about a
-        # minute). Relative to the copy: the report shows the config file's name, not the machine's path.
+
+    def build(workdir: Path) -> str:
+        # tests/config_ci.yaml holds CI overrides (none at present). Relative to the copy: the report
+        # shows the config file's name, not the machine's path.
         config = ("--configfile", "tests/config_ci.yaml")
-        problem = ""
         run = snakemake(workdir, "--cores", "2", *config)
         if run.returncode != 0:
-            problem = run.stderr[-4000:]
-        else:
-            report = snakemake(workdir, "--cores", "1", "--report", "results/report.html", *config)
-            if report.returncode != 0:
-                problem = report.stderr[-4000:]
-            elif "ERROR/" in report.stderr:
-                problem = "a report caption is not valid reStructuredText:\n" + report.stderr[-4000:]
-        if problem:
-            failed.write_text(problem)
-            pytest.fail(problem)
-        done.touch()
-    return workdir
+            return run.stderr[-4000:]
+        report = snakemake(workdir, "--cores", "1", "--report", "results/report.html", *config)
+        if report.returncode != 0:
+            return report.stderr[-4000:]
+        if "ERROR/" in report.stderr:
+            return "a report caption is not valid reStructuredText:\n" + report.stderr[-4000:]
+        return ""
+
+    return build_once(tmp_path_factory, "pipeline", build)
 
 
 @pytest.fixture(scope="session")

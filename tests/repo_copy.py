@@ -75,3 +75,36 @@ def dry_run_jobs(workdir: Path, *args: str) -> list[dict[str, str]]:
 def files(job: dict[str, str], field: str) -> list[str]:
     """The files of one field of a job of :func:`dry_run_jobs` (none if it has no such field)."""
     return job[field].split(", ") if field in job else []
+
+
+def build_once(tmp_path_factory, name: str, build) -> Path:
+    """A copy of the repository built by ``build(workdir)`` (which returns "" or what went wrong) once
+    per test run, shared by both workers of `make test` (-n 2): pytest-xdist's loadgroup spreads even
+    one xdist_group over both workers (the SUV study was built twice, 450 s each, in one CI run), so
+    the first worker to get here builds under a file lock in the run's shared temporary folder and
+    the other waits for it and reuses the build; a failed build is reported to both without running
+    twice. Without xdist the run's own temporary folder (never a build of an earlier run)."""
+    import fcntl
+    import os
+
+    import pytest
+
+    base = tmp_path_factory.getbasetemp()
+    shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base  # one folder for this run's workers
+    folder = shared / name
+    workdir = folder / "repo"
+    done, failed = folder / "built", folder / "failed"
+    folder.mkdir(parents=True, exist_ok=True)
+    with open(folder / "lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        if failed.exists():
+            pytest.fail(f"the {name} build failed (in another worker):\n{failed.read_text()}")
+        if done.exists():
+            return workdir
+        copy_repo(workdir)
+        problem = build(workdir)
+        if problem:
+            failed.write_text(problem)
+            pytest.fail(problem)
+        done.touch()
+    return workdir

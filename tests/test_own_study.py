@@ -10,7 +10,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-from repo_copy import copy_repo, dry_run_jobs, files, snakemake
+from repo_copy import build_once, dry_run_jobs, files, snakemake
 
 pytestmark = [pytest.mark.pipeline, pytest.mark.slow, pytest.mark.xdist_group("own_study")]
 
@@ -19,13 +19,18 @@ STUDY = ("--configfile", "config/study_suv.yaml")
 
 @pytest.fixture(scope="module")
 def study(tmp_path_factory) -> Path:
-    workdir = copy_repo(tmp_path_factory.mktemp("own_study") / "repo")
-    run = snakemake(workdir, "--cores", "2", *STUDY, timeout_s=900)
-    assert run.returncode == 0, run.stderr[-4000:]
-    report = snakemake(workdir, "--cores", "1", "--report", "results/report.html", *STUDY)
-    assert report.returncode == 0, report.stderr[-4000:]
-    assert "ERROR/" not in report.stderr, report.stderr[-4000:]
-    return workdir
+    """The SUV study built once per run, for both workers (:func:`repo_copy.build_once`)."""
+
+    def build(workdir: Path) -> str:
+        run = snakemake(workdir, "--cores", "2", *STUDY, timeout_s=900)
+        if run.returncode != 0:
+            return run.stderr[-4000:]
+        report = snakemake(workdir, "--cores", "1", "--report", "results/report.html", *STUDY)
+        if report.returncode != 0 or "ERROR/" in report.stderr:
+            return report.stderr[-4000:]
+        return ""
+
+    return build_once(tmp_path_factory, "own_study", build)
 
 
 @pytest.fixture(scope="module")
