@@ -757,8 +757,20 @@ class CompiledRig:
             history.append((z[: self.n_periodic] / scale, cc.MODE_NAMES[mode]))
             repeat = _repeat_length(history, tolerance, max_subharmonic)
             if repeat:
-                return self._record(z, mode, freq_hz, amplitude_pp_m, repeat, np.zeros(0), 0, True)
-        return self._record(z, mode, freq_hz, amplitude_pp_m, average_periods, np.zeros(0), 0, False)
+                return self._waited_record(z, mode, freq_hz, amplitude_pp_m, repeat, True, k + 1)
+        return self._waited_record(z, mode, freq_hz, amplitude_pp_m, average_periods, False, max_periods)
+
+    def _waited_record(self, z, mode, freq_hz, amplitude_pp_m, repeat, periodic, periods_waited):
+        """The record of a wait's end state ``z``, from t = 0 as every record; if that run finds the
+        plate out of its gap (a release at a stop that grazes it within the first step: whether it is
+        met depends on the drive's phase to the last bits), from the wait's own time instead, where
+        the wait's runs went on without it (seen on a design sweep's point, 0.3 mm gap, 1 mm p-p,
+        5 Hz, after 150 periods)."""
+        try:
+            return self._record(z, mode, freq_hz, amplitude_pp_m, repeat, np.zeros(0), 0, periodic)
+        except OutOfGapError:
+            return self._record(z, mode, freq_hz, amplitude_pp_m, repeat, np.zeros(0), 0, periodic,
+                                t0_periods=periods_waited)  # fmt: skip
 
     def waveform(self, state: SteadyState, samples_per_period: int = 512):
         """The time record of one repetition (``state.repeat_periods`` periods) of a steady state,
@@ -804,9 +816,10 @@ class CompiledRig:
         )
 
     def _record(
-        self, z0, mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, periodic, run=None
+        self, z0, mode, freq_hz, amplitude_pp_m, repeat, multipliers, iterations, periodic, run=None, t0_periods=0
     ) -> SteadyState:
-        """The steady state from the run of ``repeat`` periods from ``z0`` (done here unless given)."""
+        """The steady state from the run of ``repeat`` periods from ``z0`` (done here unless given),
+        from t = ``t0_periods`` periods (:meth:`_waited_record`)."""
         amplitude = 0.5 * amplitude_pp_m
         start = z0.copy()
         start[self.n_periodic :] = 0.0
@@ -814,7 +827,7 @@ class CompiledRig:
         if run is None:
             sample_t = repeat * period * np.arange(256 * repeat) / (256 * repeat)
             end, _, switches, loss, samples, modes = self.run(
-                start, mode, freq_hz, amplitude, repeat, sample_t=sample_t
+                start, mode, freq_hz, amplitude, repeat, t0_periods, sample_t=sample_t
             )
         else:
             end, switches, loss, modes, samples = run
