@@ -56,12 +56,14 @@ def test_nominal_amplitude_on_the_paper_vehicle_is_still_the_fixed_point(mount_n
     (paper_notes.md, A18, A27).
 
     The describing function's G is smooth: X = G(X) to 1e-9. The paper's reading's G at 26.8 mm p-p
-    carries the noise of its constants (15 shooting points, the fit, and the reading's iteration, which
-    there ends at the closest point it found, A27): measured once, G(X) - X jumps by about 6e-11 m
-    (2e-9 of X) between X and X + 1e-12 m, so a fixed point to 1e-9 is below what G resolves; since
-    shooting follows period doublings this failed after another test had run in the same process.
-    There the root is checked by the sign change of X - G(X) 1e-8 m (4e-7 of X) either side of it,
-    which a wrong root or a jump of G would fail."""
+    carries the noise of its constants (15 shooting points and the fit at each X, whose
+    Levenberg-Marquardt is not deterministic there, A27), so a fixed point to 1e-9 is below what G
+    resolves; since shooting follows period doublings that check failed after another test had run in
+    the same process. There the root is checked by the sign change of X - G(X) 1e-8 m and 1e-5 m
+    either side of it, and by the slope of G over +-1e-8 m matching its slope over +-1e-5 m within
+    0.1: a wrong root fails the first, a root that is only a jump of G through X (a sign change made
+    by noise) the second, since a jump large enough to change the sign within 1e-8 m moves the fine
+    slope by about 1. The departures of G from the fine slope's line are printed."""
     from hydromount.studies.vehicle_spectra import nominal_mount_amplitude_pp_m
 
     vehicle, spec = load_vehicle(VEHICLE_FILE), load_mount(PARAMS / mount_name)
@@ -73,9 +75,14 @@ def test_nominal_amplitude_on_the_paper_vehicle_is_still_the_fixed_point(mount_n
     if not deflection_grows:
         assert nominal == pytest.approx(_deflection_pp_m(vehicle, spec, force, nominal), rel=1e-9)
     else:
-        step = 1e-8
-        assert _deflection_pp_m(vehicle, spec, force, nominal - step) > nominal - step
-        assert _deflection_pp_m(vehicle, spec, force, nominal + step) < nominal + step
+        g = {step: _deflection_pp_m(vehicle, spec, force, nominal + step) for step in (-1e-5, -1e-8, 1e-8, 1e-5)}
+        for step in (1e-8, 1e-5):
+            assert g[-step] > nominal - step and g[step] < nominal + step
+        fine_slope, coarse_slope = ((g[step] - g[-step]) / (2 * step) for step in (1e-8, 1e-5))
+        line = {step: g[1e-8] + fine_slope * (step - 1e-8) for step in g}
+        print(f"slope of G: {fine_slope:.4f} over +-1e-8 m, {coarse_slope:.4f} over +-1e-5 m; departures from")
+        print("  the fine slope's line [m]: " + ", ".join(f"{g[step] - line[step]:+.1e} at {step:+g}" for step in g))
+        assert coarse_slope == pytest.approx(fine_slope, abs=0.1)
 
 
 def test_no_nominal_amplitude_is_a_one_line_error(tmp_path, capsys, monkeypatch):
