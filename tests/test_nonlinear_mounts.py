@@ -84,7 +84,9 @@ def test_approximate_model_tends_to_the_quasi_linear_model_as_b_de_grows(freq_hz
     "which", [pytest.param("fluid", marks=pytest.mark.xdist_group(FIG7_REFERENCE_GROUP)), "approximate"]
 )
 def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(request, which):
-    """Input work = dissipation + impact losses to 1e-3, at 5 Hz, 1 mm p-p (the decoupler switches);
+    """Input work = dissipation + impact losses + the change of the mount's stored energy over the
+    record to 1e-5 of the work, at 5 Hz, 1 mm p-p (the decoupler switches; the cavitating fluid model's
+    record there does not repeat, and without the stored energy's change it missed by 1.6e-3);
     while the decoupler sits at a stop, the contact force presses it into the stop (the fluid model:
     the shared reference run of conftest's fig7_fluid_reference, at that point)."""
     from hydromount.mounts.rig_models import rig_model
@@ -95,7 +97,8 @@ def test_one_steady_cycle_balances_energy_and_contact_is_never_tensile(request, 
         model = rig_model(load_mount(APPROXIMATE_FILE), 1e-3)
         result = run_rig(model, 5.0, 1e-3)
     assert result.switches_per_period >= 2
-    assert abs(result.energy_balance_error) < 1e-3
+    print(f"{which}: energy balance error {result.energy_balance_error:.2e}, periodic {result.periodic}")
+    assert abs(result.energy_balance_error) < 1e-5
     force_scale = np.abs(result.transmitted_force_N).max()
     for t, y, mode, x, v in zip(
         result.t_s, result.states, result.modes, result.displacement_m, result.velocity_m_per_s, strict=True

@@ -49,6 +49,10 @@ class RigResult:
     periodic: bool = True
     """False when no periodic state was found: the record then spans ``repeat_periods`` periods of
     the stationary (quasi-periodic or chaotic) response and K* is their average first harmonic."""
+    stored_energy_change_J: float = 0.0
+    """The mount's stored energy at the record's end minus at its start [J] (``stored_energy`` of the
+    model): zero, to the periodicity tolerance, over a record that repeats; over a non-repeating one
+    (``periodic`` False) the part of the input work the record's end still holds."""
 
     @property
     def dynamic_stiffness(self) -> complex:
@@ -59,8 +63,10 @@ class RigResult:
 
     @property
     def energy_balance_error(self) -> float:
-        """(input work - dissipation - impact losses) / input work over the record [-]."""
-        return (self.input_work_J - self.dissipated_J - self.impact_loss_J) / self.input_work_J
+        """(input work - dissipation - impact losses - stored energy change) / input work over the
+        record [-]: the first law over the record, which need not repeat."""
+        balance = self.input_work_J - self.dissipated_J - self.impact_loss_J - self.stored_energy_change_J
+        return balance / self.input_work_J
 
 
 def run_rig(
@@ -154,9 +160,10 @@ def _repeat_length(history, tolerance: float, max_subharmonic: int) -> int:
 def _record(model, piston, freq_hz, amplitude_pp_m, periods, repeat, y, mode, samples, rtol, atol, method) -> RigResult:
     period = 1.0 / freq_hz
     t0 = periods * period
+    t_end = t0 + repeat * period
     t_eval = t0 + repeat * period * np.arange(samples * repeat) / (samples * repeat)
     y_end, final_mode, trajectory = simulate(
-        model, piston, (t0, t0 + repeat * period), y, mode, t_eval=t_eval, rtol=rtol, atol=atol, method=method
+        model, piston, (t0, t_end), y, mode, t_eval=t_eval, rtol=rtol, atol=atol, method=method
     )
     t_s, states, modes = trajectory.arrays()
     x, v = np.array([piston(t) for t in t_s]).T
@@ -180,4 +187,5 @@ def _record(model, piston, freq_hz, amplitude_pp_m, periods, repeat, y, mode, sa
         impact_loss_J=float(trajectory.impact_loss_J),
         final_state=y_end,
         final_mode=final_mode,
+        stored_energy_change_J=model.stored_energy(y_end, piston(t_end)[0]) - model.stored_energy(y, piston(t0)[0]),
     )

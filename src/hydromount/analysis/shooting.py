@@ -132,6 +132,8 @@ class SteadyState:
     periodic: bool
     switches_per_period: float
     energy_balance_error: float
+    """(input work - dissipation - impact losses - the mount's stored energy change) / input work over
+    the record [-]; the change is 0 to the periodicity tolerance where the record repeats."""
     open_fraction: float
     """Share of the record with the plate free (256 samples per period)."""
     periods_integrated: int
@@ -813,6 +815,8 @@ class CompiledRig:
             final_state=end[: self.n_mount],
             final_mode=cc.MODE_NAMES[int(end_mode)],
             periodic=state.periodic,
+            stored_energy_change_J=self.model.stored_energy(end[: self.n_mount], 0.0)
+            - self.model.stored_energy(start[: self.n_mount], 0.0),
         )
 
     def _record(
@@ -834,6 +838,8 @@ class CompiledRig:
         fourier = end[self.n_mount] - 1j * end[self.n_mount + 1]
         stiffness = fourier / (-0.5j * amplitude * repeat * period)
         work, dissipated = end[self.n_mount - 2], end[self.n_mount - 1]
+        # the record starts and ends at a period boundary, where the drive's x is 0
+        stored_change = self.model.stored_energy(end[: self.n_mount], 0.0) - self.model.stored_energy(start, 0.0)
         return SteadyState(
             freq_hz=freq_hz,
             amplitude_pp_m=amplitude_pp_m,
@@ -845,7 +851,7 @@ class CompiledRig:
             newton_iterations=iterations,
             periodic=periodic,
             switches_per_period=switches / repeat,
-            energy_balance_error=float((work - dissipated - loss) / work),
+            energy_balance_error=float((work - dissipated - loss - stored_change) / work),
             open_fraction=float(np.mean(modes == cc.FREE)),
             periods_integrated=self.periods_integrated,
             lowest_absolute_pressure_Pa=lowest_absolute_pressure(self.model, samples[:, : self.n_mount]),
