@@ -549,6 +549,43 @@ def test_bench_times_each_amplitude_column_from_the_same_runs(monkeypatch):
     assert shooting[shooting["amplitude_pp_mm"] == 1.0].iloc[0]["max_rel_magnitude_difference"] == 0.0
 
 
+def test_bench_times_each_fast_solver_by_the_median_of_its_repeats(monkeypatch):
+    """A fast solver sweeps the grid ``repeats`` times, once before the reference and the rest after
+    it; its time is the median of its repeats (min and max given), the reference runs once, and a
+    repeat whose table differs from the first is reported, not hidden."""
+    import numpy as np
+    import pandas as pd
+
+    from hydromount.studies import bench
+
+    costs = {"shooting": iter([0.5, 5.0, 0.6]), "harmonic_balance": iter([1.0, 1.0, 1.0]), "reference": iter([100.0])}
+    calls = []
+
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+        calls.append(solver)
+        # the balance's third run moves one point: a repeat that is not the first's table
+        off = 1e-12 if solver == "harmonic_balance" and calls.count(solver) == 3 else 0.0
+        table = pd.DataFrame({"amplitude_pp_mm": 2.0, "freq_hz": freq_hz, "magnitude_N_per_m": 1e5 * (1 + off),
+                              "loss_angle_deg": 5.0, "stable": True, "periodic": True})  # fmt: skip
+        return table, next(costs[solver])
+
+    monkeypatch.setattr(bench, "_sweep", fake_sweep)
+    monkeypatch.setattr(bench, "rig_model", lambda spec, amplitude: None)
+    monkeypatch.setattr(bench, "stiffness_sweep", lambda *args, **kwargs: None)
+    cases = {"fluid": (object(), ("shooting", "harmonic_balance", "reference"))}
+    table = bench.grid_benchmark(cases, np.array([1.0, 2.0]), [2e-3], say=lambda line: None, repeats=3)
+    assert calls == ["shooting", "harmonic_balance", "reference", *["shooting", "harmonic_balance"] * 2]
+    rows = table.set_index("solver")
+    assert rows.loc["shooting", "seconds"] == pytest.approx(0.6)
+    assert rows.loc["shooting", "ratio_to_reference"] == pytest.approx(100.0 / 0.6)
+    assert (rows.loc["shooting", "seconds_min"], rows.loc["shooting", "seconds_max"]) == (0.5, 5.0)
+    assert rows.loc["shooting", "repeats"] == 3 and rows.loc["shooting", "repeats_identical"]
+    assert not rows.loc["harmonic_balance", "repeats_identical"]
+    assert rows.loc["reference", "repeats"] == 1 and rows.loc["reference", "seconds"] == 100.0
+    with pytest.raises(ValueError, match="repeats"):
+        bench.grid_benchmark(cases, np.array([1.0]), [2e-3], say=lambda line: None, repeats=0)
+
+
 def test_bench_refuses_an_unknown_model_before_any_work(capsys):
     """``--models`` names only the bench's cases; a typo is a usage error naming the option and the
     models there are, before any sweep runs."""

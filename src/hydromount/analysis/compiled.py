@@ -88,6 +88,12 @@ _inline = {"inline": "always", **_cache}
 """The integrator's per-step helpers are inlined (numba IR) into it: a call to a compiled function
 counts the references of each array argument on entry and exit (two atomic operations each), which
 cost the integrator more than the laws' arithmetic when the helpers were calls."""
+_bare = {**_cache, "_nrt": False}
+"""The integrator's loop and its switch helpers are compiled without numba's reference counting: they
+allocate nothing (their callers hand them every array), and the counting numba keeps on the arrays
+that the inlined laws and helpers pass to one another (several atomic operations per stage) cost
+the loop more than its arithmetic: one right-hand side of the fluid law on the rig took about 82 ns
+with it and 35 ns without. The arithmetic, and so every result, is the same to the last bit."""
 
 
 # ---- systems: the rig (prescribed piston) and the vehicle (engine force) -----------------------------
@@ -181,6 +187,20 @@ def _hermite(t0, y0, f0, t1, y1, f1, t, out):
 
 
 @nb.njit(**_inline)
+def _hermite_matrix(t0, y0, f0, t1, y1, f1, t, out):
+    """:func:`_hermite` for matrices (n x n): the sensitivities' interpolant at an event."""
+    h = t1 - t0
+    s = (t - t0) / h
+    h00 = (1 + 2 * s) * (1 - s) ** 2
+    h10 = s * (1 - s) ** 2
+    h01 = s * s * (3 - 2 * s)
+    h11 = s * s * (s - 1)
+    for i in range(y0.shape[0]):
+        for j in range(y0.shape[1]):
+            out[i, j] = h00 * y0[i, j] + h10 * h * f0[i, j] + h01 * y1[i, j] + h11 * h * f1[i, j]
+
+
+@nb.njit(**_inline)
 def _event_value(system, law, p, idx, z, mode):
     """Free flight: distance to the upper stop (negative inside) and gap to the lower stop;
     at a stop: the pressing force (positive while in contact)."""
@@ -226,7 +246,7 @@ def _jacobian_times(law, p, drive, t, z, mode, phi, out):
     law_rhs_jacobian(law, p, z, mode, x, v, phi, out)
 
 
-@nb.njit(**_cache)
+@nb.njit(**_bare)
 def _event_function(system, law, p, idx, z, mode, hit):
     """The event function whose zero is the switch ``hit``: the distance to the upper stop, the gap to
     the lower stop, or (a release) the pressing force (as the bisection's ``value``)."""
@@ -234,30 +254,32 @@ def _event_function(system, law, p, idx, z, mode, hit):
     return b if hit == LOWER else a
 
 
-@nb.njit(**_cache)
+@nb.njit(**_bare)
 def _jump(law, p, y, stop):
     """The impact map at ``stop`` in place (what the integrator does at a stop's event)."""
     law_impact(law, p, y, stop)
     law_put_at_stop(law, p, y, stop)
 
 
-@nb.njit(**_cache)
+@nb.njit(**_bare)
 def _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, z_plus,
-               mode_plus, hit, rtol, atol, phi):  # fmt: skip
+               mode_plus, hit, rtol, atol, phi, f_minus, f_plus, probe, base, gradient, kick, jump, new):  # fmt: skip
     """phi <- S phi at a switch at time t, S = G + (f+ - G f-) grad(h)^T / (grad(h) . f-) the saltation
     matrix (the jump of the sensitivities at an event): G the Jacobian of the jump map (the impact at
     a stop; the identity at a release), h the event function, f-/f+ the rates before and after. G and
-    grad(h) by finite differences of the law's own kernels (both are affine or nearly so in the state)."""
+    grad(h) by finite differences of the law's own kernels (both are affine or nearly so in the state).
+    ``f_minus`` ... ``new``: the caller's scratch arrays (n_z, n_z, n_z, n_z, n, n, n x n, n x n)."""
     n = phi.shape[0]
     n_z = z_minus.shape[0]
-    f_minus = np.zeros(n_z)
-    f_plus = np.zeros(n_z)
     system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, f_minus)
     system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_plus, mode_plus, f_plus)
-    gradient = np.zeros(n)
-    jump = np.eye(n)
-    probe = z_minus.copy()
-    base = z_minus.copy()
+    for i in range(n):
+        gradient[i] = 0.0
+        for j in range(n):
+            jump[i, j] = 1.0 if i == j else 0.0
+    for i in range(n_z):
+        probe[i] = z_minus[i]
+        base[i] = z_minus[i]
     if hit != FREE:
         _jump(law, p, base, hit)
     for j in range(n):
@@ -277,13 +299,11 @@ def _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, 
     rate = 0.0
     for j in range(n):
         rate += gradient[j] * f_minus[j]
-    kick = np.zeros(n)  # (f+ - G f-) / (grad(h) . f-)
-    for i in range(n):
+    for i in range(n):  # kick = (f+ - G f-) / (grad(h) . f-)
         acc = f_plus[i]
         for j in range(n):
             acc -= jump[i, j] * f_minus[j]
         kick[i] = acc / rate
-    new = np.zeros((n, n))
     for i in range(n):
         for j in range(n):
             acc = 0.0
@@ -313,18 +333,36 @@ def integrate_sensitivity(
     matrix (:func:`_saltation`). Over one period from a periodic state, phi is the monodromy matrix."""
     n_z = z0.shape[0]
     n_s = phi.shape[0]
-    dphi = np.zeros((7, n_s, n_s))
-    phi_stage = np.zeros((n_s, n_s))
-    stage_z = np.zeros((7, z0.shape[0]) if n_s > 0 else (0, 0))
     z = z0.copy()
+    vectors = np.zeros((9, n_z))  # the loop's scratch vectors (see _integrate_loop)
+    matrices = np.zeros((4, n_s, n_s))
+    stage_z = np.zeros((7, n_z) if n_s > 0 else (0, 0))
+    mode, h, switches, impact_loss, status = _integrate_loop(
+        system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t0, t1, z, mode0, rtol, atol, h0, sample_t,
+        samples, sample_modes, max_switches, loss_index, max_steps, phi, control, np.zeros((7, n_z)),
+        np.zeros((7, n_s, n_s)), stage_z, vectors, matrices, np.zeros((2, n_s)),
+    )  # fmt: skip
+    return z, mode, h, switches, impact_loss, status
+
+
+@nb.njit(**_bare)
+def _integrate_loop(
+    system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx,
+    t0, t1, z, mode0, rtol, atol, h0, sample_t, samples, sample_modes, max_switches, loss_index, max_steps, phi,
+    control, k, dphi, stage_z, vectors, matrices, sensitivity_vectors,
+):  # fmt: skip
+    """The loop of :func:`integrate_sensitivity`, on ``z`` in place; returns (mode1, h_last, switches,
+    impact_loss, status). It allocates nothing: ``k`` (7 x n_z) the stages' rates, ``dphi`` (7 x n_s x
+    n_s) the sensitivities' stage rates, ``stage_z`` (7 x n_z with sensitivities, else empty) the
+    stages' arguments, ``vectors`` (9 x n_z), ``matrices`` (4 x n_s x n_s) and ``sensitivity_vectors``
+    (2 x n_s) scratch (compiled without reference counting: ``_bare``)."""
+    n_z = z.shape[0]
+    n_s = phi.shape[0]
+    rate, tmp, z_new, err, z_minus = vectors[0], vectors[1], vectors[2], vectors[3], vectors[4]
+    phi_stage, phi_end = matrices[0], matrices[1]
     mode = mode0
     t = t0
     h = h0 if h0 > 0 else (t1 - t0) * 1e-3
-    k = np.zeros((7, n_z))
-    rate = np.zeros(n_z)  # one stage's rate, copied into k (k[stage] would be a view per stage)
-    tmp = np.zeros(n_z)
-    z_new = np.zeros(n_z)
-    err = np.zeros(n_z)
     switches = 0
     impact_loss = 0.0
     next_sample = 0
@@ -335,7 +373,7 @@ def integrate_sensitivity(
         a_start, b_start = _event_value(system, law, p, idx, z, mode)
         slack = 1e-9 * law_gap_length(law, p)
         if a_start > slack or b_start < -slack:
-            return z, mode, h, switches, impact_loss, 3
+            return mode, h, switches, impact_loss, 3
     system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
     if n_s > 0:
         _jacobian_times(law, p, drive, t, z, mode, phi, dphi[0])
@@ -344,10 +382,10 @@ def integrate_sensitivity(
         if h > t1 - t:
             h = t1 - t
         if h < 1e-14 * max(span, 1.0):
-            return z, mode, h, switches, impact_loss, 2
+            return mode, h, switches, impact_loss, 2
         steps += 1
         if steps > max_steps:
-            return z, mode, h, switches, impact_loss, 4
+            return mode, h, switches, impact_loss, 4
         # One Dormand-Prince step (k[0] holds f(t, z), FSAL).
         for stage in range(1, 7):
             for i in range(n_z):
@@ -434,7 +472,7 @@ def integrate_sensitivity(
                         hi = probe
                         break
                 if lo == t:  # never inside: it went straight back into the stop
-                    return z, mode, h, switches, impact_loss, 3
+                    return mode, h, switches, impact_loss, 3
             for _ in range(60):
                 mid = 0.5 * (lo + hi)
                 _hermite(t, z, k[0], t_new, z_new, k[6], mid, tmp)
@@ -470,15 +508,13 @@ def integrate_sensitivity(
             continue
         # Switch at t_end.
         if n_s > 0:  # the sensitivities at the switch, from their own Hermite interpolant over the step
-            flat = n_s * n_s
-            phi_end = np.zeros((n_s, n_s))
-            _hermite(t, phi.reshape(flat), dphi[0].reshape(flat), t_new, phi_stage.reshape(flat),
-                     dphi[6].reshape(flat), t_end, phi_end.reshape(flat))  # fmt: skip
+            _hermite_matrix(t, phi, dphi[0], t_new, phi_stage, dphi[6], t_end, phi_end)
             for i in range(n_s):
                 for j in range(n_s):
                     phi[i, j] = phi_end[i, j]
         mode_minus = mode
-        z_minus = tmp.copy()
+        for i in range(n_z):
+            z_minus[i] = tmp[i]
         t = t_end
         for i in range(n_z):
             z[i] = tmp[i]
@@ -495,13 +531,14 @@ def integrate_sensitivity(
             mode = FREE
         switches += 1
         if switches > max_switches:
-            return z, mode, h, switches, impact_loss, 1
+            return mode, h, switches, impact_loss, 1
         system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
         if n_s > 0:
             _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, z,
-                       mode, hit, rtol, atol, phi)  # fmt: skip
+                       mode, hit, rtol, atol, phi, vectors[5], vectors[6], vectors[7], vectors[8],
+                       sensitivity_vectors[0], sensitivity_vectors[1], matrices[2], matrices[3])  # fmt: skip
             _jacobian_times(law, p, drive, t, z, mode, phi, dphi[0])
-    return z, mode, h, switches, impact_loss, 0
+    return mode, h, switches, impact_loss, 0
 
 
 @nb.njit(**_cache)

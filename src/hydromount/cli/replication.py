@@ -48,6 +48,8 @@ def cmd_bench(args) -> None:
 
     if any(count < 2 for count in args.scaling_points or ()):  # refused before any work
         raise UsageError("--scaling-points: each count must be at least 2")
+    if args.repeats < 1:
+        raise UsageError(f"--repeats: must be at least 1, not {args.repeats}")
     config = read_yaml_mapping(args.config)
     try:
         mounts, cases, freq_hz, amplitudes = fig8_benchmark_cases(config, args.amplitude_pp_mm, args.freq_step_hz)
@@ -60,7 +62,7 @@ def cmd_bench(args) -> None:
         cases = {label: case for label, case in cases.items() if label in args.models}
     pd.set_option("display.width", 160)
     print(f"Fig. 8 grid: {len(amplitudes)} amplitudes x {len(freq_hz)} frequencies per model")
-    grid = grid_benchmark(cases, freq_hz, amplitudes)
+    grid = grid_benchmark(cases, freq_hz, amplitudes, repeats=args.repeats)
     whole, columns = grid[grid["amplitude_pp_mm"].isna()], grid[grid["amplitude_pp_mm"].notna()]
     tables = {"grid": whole.drop(columns="amplitude_pp_mm")}
     print(tables["grid"].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
@@ -161,6 +163,11 @@ def add_bench(sub) -> None:
     p.add_argument(
         "--scaling-points", type=int, action="append",
         help="grid sizes of the cost-against-points benchmark (repeat; default: 50, 200 and 800)",
+    )  # fmt: skip
+    p.add_argument(
+        "--repeats", type=int, default=3,
+        help="sweeps of each fast solver, its time their median; the first before the reference, the rest after "
+        "(default: %(default)s)",
     )  # fmt: skip
     p.add_argument("--pipeline", action="store_true", help="also time the whole pipeline both ways (slow)")
     p.add_argument("--cores", type=int, default=2, help="cores for the pipeline runs (default: %(default)s)")

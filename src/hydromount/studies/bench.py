@@ -62,7 +62,7 @@ def fig8_benchmark_cases(config: dict, amplitudes_pp_mm=None, freq_step_hz=None)
 
 
 def grid_benchmark(
-    cases: dict[str, tuple], freq_hz, amplitudes_pp_m, say: Callable[[str], None] = print
+    cases: dict[str, tuple], freq_hz, amplitudes_pp_m, say: Callable[[str], None] = print, repeats: int = 3
 ) -> pd.DataFrame:
     """Seconds per point and deviation from the reference for each model and solver (one row each,
     ``amplitude_pp_mm`` NaN), and with more than one amplitude the same for each amplitude's column
@@ -72,19 +72,33 @@ def grid_benchmark(
     does not converge at 1 Hz, 0.3 mm p-p) gets a row with its ``failure`` and no timing; the other
     solvers go on. A failing reference ends the benchmark (there is nothing to compare with).
 
+    Each fast solver sweeps the grid ``repeats`` times, once before the reference and the rest after it,
+    and its time (per column, and the whole grid's) is the median over them (``seconds_min`` and
+    ``seconds_max`` give the spread); the reference, minutes to hours long, runs once. Why: a fast sweep
+    takes seconds, a snapshot of a shared machine's load, while the reference's run averages that load
+    over its whole length; the same code's fast sweep took 3.2 to 5.3 s in runs minutes apart. Every
+    repeat must give the same table to the last bit (``repeats_identical``): the paths are
+    deterministic, so a difference would be a bug, reported and not hidden.
+
     What is timed is the steady-state solve of each point, the same for every solver: the models are
     built before any clock starts. The paper's reading of the approximate model takes its constants at
     each amplitude from a quasi-linear estimate of the fluid model (15 fluid-model points by shooting,
     cached per amplitude in the process); made inside the first solver's sweep, it was charged to
     that solver alone, at every amplitude after the first (the compile warm-up made the first)."""
+    if repeats < 1:
+        raise ValueError(f"repeats must be at least 1, not {repeats}")
     rows, by_amplitude = [], []
     for label, (spec, solvers) in cases.items():
         for amplitude in amplitudes_pp_m:  # the approximate model's estimates (cached), outside the clocks
             rig_model(spec, amplitude)
         if "shooting" in solvers:  # compile (or load the compiled cache) before any clock starts
             stiffness_sweep(spec, freq_hz[:2], amplitudes_pp_m[:1], label, "shooting")
-        tables, columns, seconds, failures = {}, {}, {}, {}
-        for solver in solvers:
+        fast = [solver for solver in solvers if solver != "reference"]
+        order = [*fast, "reference", *(fast * (repeats - 1))]
+        tables, columns, seconds, failures, identical = {}, {}, {}, {}, {}
+        for solver in order:
+            if solver in failures:
+                continue
             try:  # amplitude by amplitude (each its own sweep in frequency, as in one): the columns' cost
                 parts = [_sweep(spec, freq_hz, [amplitude], solver, label) for amplitude in amplitudes_pp_m]
             except RuntimeError as exc:  # a fast path that fails somewhere is a result, not a crash
@@ -93,22 +107,41 @@ def grid_benchmark(
                 failures[solver] = str(exc)
                 say(f"  {label:12s} {solver:10s} failed: {exc}")
                 continue
-            columns[solver] = [table.set_index(["amplitude_pp_mm", "freq_hz"]) for table, _ in parts]
-            tables[solver] = pd.concat(columns[solver])
-            seconds[solver] = [spent for _, spent in parts]
-            say(f"  {label:12s} {solver:10s} {len(tables[solver])} points in {sum(seconds[solver]):8.1f} s")
+            found = [table.set_index(["amplitude_pp_mm", "freq_hz"]) for table, _ in parts]
+            if solver in columns:
+                identical[solver] = identical[solver] and all(
+                    a.equals(b) for a, b in zip(found, columns[solver], strict=True)
+                )
+            else:
+                columns[solver], identical[solver] = found, True
+                tables[solver] = pd.concat(found)
+            seconds.setdefault(solver, []).append([spent for _, spent in parts])
+            say(f"  {label:12s} {solver:10s} {len(tables[solver])} points in {sum(seconds[solver][-1]):8.1f} s")
         reference = tables["reference"]
         for solver in solvers:
             if solver in failures:
                 rows.append({"model": label, "solver": solver, "points": 0, "failure": failures[solver]})
                 continue
-            rows.append(_comparison(label, solver, tables[solver], reference, sum(seconds[solver]),
-                                    sum(seconds["reference"])))  # fmt: skip
+            runs = np.array(seconds[solver])  # (repeats, amplitudes) [s]
+            reference_runs = np.array(seconds["reference"][0])
+            spread = {"repeats": len(runs), "repeats_identical": identical[solver]}
+            totals = runs.sum(axis=1)
+            row = _comparison(label, solver, tables[solver], reference, float(np.median(totals)),
+                              float(reference_runs.sum()))  # fmt: skip
+            rows.append({**row, **spread, "seconds_min": float(totals.min()), "seconds_max": float(totals.max())})
             if len(amplitudes_pp_m) > 1:
                 for k, amplitude in enumerate(amplitudes_pp_m):
-                    row = _comparison(label, solver, columns[solver][k], columns["reference"][k], seconds[solver][k],
-                                      seconds["reference"][k])  # fmt: skip
-                    by_amplitude.append({**row, "amplitude_pp_mm": amplitude * 1e3})
+                    row = _comparison(label, solver, columns[solver][k], columns["reference"][k],
+                                      float(np.median(runs[:, k])), float(reference_runs[k]))  # fmt: skip
+                    by_amplitude.append(
+                        {
+                            **row,
+                            **spread,
+                            "seconds_min": float(runs[:, k].min()),
+                            "seconds_max": float(runs[:, k].max()),
+                            "amplitude_pp_mm": amplitude * 1e3,
+                        }
+                    )
     table = pd.DataFrame(rows)
     table["amplitude_pp_mm"] = np.nan
     return pd.concat([table, pd.DataFrame(by_amplitude)], ignore_index=True)
