@@ -186,30 +186,6 @@ def test_floquet_multipliers_predict_how_a_perturbation_decays(mount_file, ampli
     assert rate == pytest.approx(state.largest_multiplier, rel=0.15)
 
 
-def test_after_an_attractor_that_does_not_repeat_a_sweep_waits_first():
-    """At Fig. 7's point (1 mm p-p, 5 Hz) the fluid model's attractor from rest does not repeat. The
-    sweep's next point, 6 Hz, then waits first, as the reference does from it: no Newton (whose
-    period-1 orbit there is unstable and was tried, refused and followed by a failing search for the
-    doubled orbit, 95 periods, before the same wait), so no multiplier was rejected, and no more than
-    the wait's 149 + 40 periods. A wait starts from the integrator's default first step, so its record
-    depends only on the state it starts from: the same sweep with another last step size left behind
-    by earlier runs gives the same K* to the last bit. (From rest at 3 Hz the wait's outcome hangs on
-    that step: repeating after 8 periods or not, K* 1.2e-4 apart, so a wait's start must not vary
-    with what ran before it.)"""
-    model = _model(FLUID_FILE, 1e-3)
-    rig = CompiledRig(model)
-    first = rig.steady_state(5.0, 1e-3)
-    assert first.method == "waiting" and not first.periodic
-    second = rig.steady_state(6.0, 1e-3, initial=(first.state, first.mode))
-    assert second.method == "waiting" and np.isnan(second.rejected_multiplier)
-    assert second.periods_integrated <= 149 + 40
-    again = CompiledRig(model)
-    again.steady_state(5.0, 1e-3)
-    again._h = 1e-7  # a step size no earlier run leaves behind
-    repeat = again.steady_state(6.0, 1e-3, initial=(first.state, first.mode))
-    assert repeat.dynamic_stiffness == second.dynamic_stiffness
-
-
 @pytest.mark.slow
 def test_an_unstable_orbit_is_not_reported_as_the_steady_state():
     """At 1 mm, 3 Hz the fluid model's period-1 orbit that Newton converges to is unstable; the fast

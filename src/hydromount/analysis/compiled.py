@@ -92,8 +92,9 @@ _bare = {**_cache, "_nrt": False}
 """The integrator's loop and its switch helpers are compiled without numba's reference counting: they
 allocate nothing (their callers hand them every array), and the counting numba keeps on the arrays
 that the inlined laws and helpers pass to one another (several atomic operations per stage) cost
-the loop more than its arithmetic: one right-hand side of the fluid law on the rig took about 82 ns
-with it and 35 ns without. The arithmetic, and so every result, is the same to the last bit."""
+the loop more than its arithmetic (one right-hand side of the fluid law on the rig, in a loop of its
+own, took more than twice as long with it when this was written). The arithmetic, and so every
+result, is the same to the last bit; `hydromount bench` measures what it saves."""
 
 
 # ---- systems: the rig (prescribed piston) and the vehicle (engine force) -----------------------------

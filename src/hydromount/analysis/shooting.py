@@ -99,11 +99,6 @@ the period (one run gives both, exact to the integration's accuracy), or by fini
 whole periods (one run per unknown; kept as the independent check of the first)."""
 
 
-def _same_state(known: tuple, initial: tuple) -> bool:
-    """Whether a sweep's ``initial`` (state, mode name) is the ``known`` (state, mode name)."""
-    return bool(np.array_equal(known[0], initial[0]) and known[1] == initial[1])
-
-
 def _unstable(multipliers: np.ndarray) -> bool:
     """Whether a non-neutral multiplier lies on or outside the unit circle."""
     mu = np.abs(multipliers[np.abs(multipliers - 1.0) >= NEUTRAL_TOLERANCE])
@@ -205,9 +200,6 @@ class CompiledRig:
         # The last steady state this rig returned, when it repeats after more than one period
         # (state, mode name, repeat): the next point of a sweep first looks for that orbit again.
         self._subharmonic = None
-        # The last steady state this rig returned, when it was found by waiting and does not repeat
-        # (state, mode name): the next point of a sweep that starts from it waits first.
-        self._not_repeating = None
 
     # -- one or more periods ---------------------------------------------------------------------
 
@@ -322,15 +314,6 @@ class CompiledRig:
         elif initial is None:  # a new sweep
             self._history.clear()
         subharmonic, self._subharmonic = self._subharmonic, None
-        not_repeating, self._not_repeating = self._not_repeating, None
-        if initial is not None and not_repeating is not None and _same_state(not_repeating, initial):
-            # The neighbour's attractor does not repeat: wait first, as the reference does from it. At
-            # the next frequency Newton mostly finds the unstable orbit again and the search for a
-            # doubled orbit fails again (at 1 mm p-p, 4 Hz and 36 Hz: 79 and 68 periods, then the wait);
-            # where the attractor has become periodic the wait finds it (5 -> 6 Hz: after 21 periods).
-            self._previous_jacobian = None
-            self._history.clear()
-            return self._waited(z, mode, freq_hz, amplitude_pp_m, 1, scale, float("nan"))
         if (
             initial is not None
             and subharmonic is not None
@@ -395,17 +378,7 @@ class CompiledRig:
             rejected = float("nan")
         self._previous_jacobian = None
         self._history.clear()
-        return self._waited(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale, rejected)
-
-    def _waited(self, z, mode, freq_hz, amplitude_pp_m, start_period, scale, rejected):
-        """The steady state found by waiting from ``z`` at period ``start_period`` (:meth:`_by_waiting`).
-        The wait starts from the integrator's default first step, not from the last step of whatever ran
-        before it: a record that does not repeat is a sample of its attractor, and which sample it is
-        then depends only on where the wait starts."""
-        self._h = 0.0
-        state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, start_period, scale)
-        if not state.periodic:
-            self._not_repeating = (state.state, state.mode)
+        state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
         return replace(state, method="waiting", rejected_multiplier=rejected)
 
     def _repeats_sooner(self, run, repeat: int, scale: np.ndarray, tolerance: float) -> bool:
