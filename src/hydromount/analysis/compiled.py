@@ -189,16 +189,9 @@ def _hermite(t0, y0, f0, t1, y1, f1, t, out):
 
 @nb.njit(**_inline)
 def _hermite_matrix(t0, y0, f0, t1, y1, f1, t, out):
-    """:func:`_hermite` for matrices (n x n): the sensitivities' interpolant at an event."""
-    h = t1 - t0
-    s = (t - t0) / h
-    h00 = (1 + 2 * s) * (1 - s) ** 2
-    h10 = s * (1 - s) ** 2
-    h01 = s * s * (3 - 2 * s)
-    h11 = s * s * (s - 1)
+    """:func:`_hermite` for matrices (n x n), row by row: the sensitivities' interpolant at an event."""
     for i in range(y0.shape[0]):
-        for j in range(y0.shape[1]):
-            out[i, j] = h00 * y0[i, j] + h10 * h * f0[i, j] + h01 * y1[i, j] + h11 * h * f1[i, j]
+        _hermite(t0, y0[i], f0[i], t1, y1[i], f1[i], t, out[i])
 
 
 @nb.njit(**_inline)
