@@ -84,3 +84,67 @@ def test_near_the_doubling_the_reference_s_150_periods_do_not_settle_and_a_longe
     assert long.periodic and long.repeat_periods == 2
     assert abs(abs(long.dynamic_stiffness) / abs(k) - 1) < 2e-4
     assert abs(_loss_angle_deg(long.dynamic_stiffness) - _loss_angle_deg(k)) < 0.05
+
+
+def _normal_form_cascade_limit() -> float:
+    """The |mu| at which the normal forms' cascade (3 - 2 mu^2 per doubling) stops giving a stable
+    orbit of up to 8 periods, by bisection."""
+
+    def reaches(mu):
+        for _ in range(3):  # 2, 4, 8 periods
+            mu = 3.0 - 2.0 * mu * mu
+            if mu > -1.0:
+                return True
+        return False
+
+    lo, hi = 1.0, 2.0
+    for _ in range(60):
+        lo, hi = ((lo + hi) / 2, hi) if reaches(-(lo + hi) / 2) else (lo, (lo + hi) / 2)
+    return lo
+
+
+def _logistic_repeat(r: float) -> int:
+    """The period (up to 8) the logistic map x -> r x (1 - x) settles on from x = 0.3, else 0."""
+    x = 0.3
+    for _ in range(20000):
+        x = r * x * (1.0 - x)
+    orbit = [x]
+    for _ in range(8):
+        orbit.append(r * orbit[-1] * (1.0 - orbit[-1]))
+    return next((m for m in range(1, 9) if abs(orbit[m] - orbit[0]) < 1e-9), 0)
+
+
+def test_the_doubled_orbit_is_looked_for_within_a_margin_over_the_flip_cascade():
+    """The limit of the search for doubled orbits (shooting.doubled_orbit_may_be_near) against two
+    independent statements of where a flip's cascade ends: the normal form's (|mu| = 1.4976 for 8
+    periods, as its docstring says) lies inside it; and the logistic map, whose fixed point has mu =
+    2 - r, keeps every stable orbit of up to 8 periods it has (period doublings and windows) inside
+    it, including the 4-period orbit at mu = -1.5 that the normal form alone would miss."""
+    from hydromount.analysis.shooting import FLIP_SEARCH_LIMIT, doubled_orbit_may_be_near
+
+    limit = _normal_form_cascade_limit()
+    assert abs(limit - 1.4976) < 1e-4
+    assert doubled_orbit_may_be_near(-limit) and limit < FLIP_SEARCH_LIMIT
+    periodic = [r for r in np.arange(3.001, 4.0, 0.002) if _logistic_repeat(r) > 1]
+    assert _logistic_repeat(3.5) == 4 and any(abs(2.0 - r) > limit for r in periodic)
+    assert any(r > 3.8 for r in periodic)  # the 3-period window
+    assert all(doubled_orbit_may_be_near(2.0 - r) for r in periodic)
+    assert not doubled_orbit_may_be_near(-5.3) and not doubled_orbit_may_be_near(-3.4)
+
+
+@pytest.mark.parametrize("mu, searched", [(-5.3, False), (-1.2, True)])
+def test_far_past_a_flip_the_doubled_orbit_is_left_to_waiting(model, mu, searched):
+    """With the orbit's Jacobian giving a flip multiplier mu, the search for the doubled orbit
+    integrates nothing at mu = -5.3 (it returns None at once: left to waiting) and runs at mu = -1.2."""
+    rig = CompiledRig(model)
+    y, mode_name = model.initial_state()
+    mode = cc.MODE_CODES[mode_name]
+    z0 = np.concatenate([np.asarray(y, dtype=float)[: rig.n_mount], [0.0, 0.0]])
+    n_unknowns = rig._unknowns(mode).size
+    jacobian = np.diag([mu, *([0.5] * (n_unknowns - 1))]) - np.eye(n_unknowns)
+    rig._orbit_jacobian = (mode, 1, jacobian)
+    scale = model.state_scale(0.5 * AMPLITUDE_PP_M)[: rig.n_periodic]
+    result = rig._doubled_orbit(z0, mode, 33.0, 0.5 * AMPLITUDE_PP_M, 1, scale, 3e-7, 10, 0.0)
+    assert (rig.periods_integrated > 0) == searched
+    if not searched:
+        assert result is None

@@ -93,6 +93,29 @@ Newton fails from 0.1 and 0.3.)"""
 MAX_REPEAT_PERIODS = 8
 """The longest repeat shooting looks for, as the reference (subharmonics up to 8 periods)."""
 
+
+FLIP_SEARCH_LIMIT = 2.0
+"""The largest |mu| of a flip multiplier from which the doubled orbit is looked for near the orbit
+that flipped (:func:`doubled_orbit_may_be_near`)."""
+
+
+def doubled_orbit_may_be_near(mu: float) -> bool:
+    """Whether an orbit whose real multiplier ``mu`` has crossed -1 may have a stable orbit of 2, 4 or
+    8 times its periods near it, for the search along the flip's eigenvector: |mu| below
+    ``FLIP_SEARCH_LIMIT``.
+
+    Near a smooth flip the doubled map along the eigenvector is x -> (1 + c) x - d x^3, c = mu^2 - 1;
+    the doubled orbit, at x^2 = c / d, has the multiplier 1 - 2c = 3 - 2 mu^2, stable while |mu| <
+    sqrt 2; past that it doubles in turn, and up to 8 periods this cascade of normal forms ends at
+    |mu| = 1.4976. Real maps run further: the logistic map's cascade ends at |mu| = 1.57, and every
+    window of its periodic orbits lies below |mu| = 2, beyond which it has no attractor at all. So the
+    limit is 2, with that margin over the normal form. Past it (the fluid model at 1 mm p-p: mu = -5.3
+    at 3 Hz, -3.4 at 4 Hz) the search near the orbit (60-90 periods of Newton at the low frequencies,
+    where a period costs most) is skipped. The wait that follows still finds any stable orbit of up to
+    8 periods, as the reference does, so an orbit the limit misses costs time, not the orbit."""
+    return abs(mu) < FLIP_SEARCH_LIMIT
+
+
 JACOBIANS = ("variational", "finite_differences")
 """How Newton's Jacobian and the monodromy are found: from the variational equations integrated with
 the period (one run gives both, exact to the integration's accuracy), or by finite differences of
@@ -403,8 +426,9 @@ class CompiledRig:
         exact Jacobian from the first step. (Not a chord from M^2 - I, M the monodromy at z0: along v
         that has the eigenvalue mu^2 - 1 > 0, where the doubled orbit's has about -2 (mu^2 - 1), so the
         chord steps the wrong way; tried, it failed at 31 and 32 Hz.) An unstable doubled orbit that doubles again is
-        followed the same way, up to 8 periods (the reference's longest repeat). Returns (state, 2m,
-        Newton's result) for the stable one."""
+        followed the same way, up to 8 periods (the reference's longest repeat); not looked for far
+        past the flip (:func:`doubled_orbit_may_be_near`). Returns (state, 2m, Newton's result) for the stable
+        one."""
         unknowns = self._unknowns(mode)
         u_scale = scale[unknowns]
         gap_index, gap_top = self.model.gap_state, self.model.gap_state_top
@@ -420,6 +444,8 @@ class CompiledRig:
             if flips.size == 0:
                 return None  # lost its stability otherwise (a fold, a torus): left to waiting
             k = int(flips[np.argmax(np.abs(multipliers[flips]))])
+            if not doubled_orbit_may_be_near(multipliers[k].real):
+                return None  # far past the flip: left to waiting
             direction = vectors[:, k].real / np.abs(vectors[:, k].real).max()
             invariant = self.conserved(z0)
 
