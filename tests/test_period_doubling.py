@@ -148,3 +148,29 @@ def test_far_past_a_flip_the_doubled_orbit_is_left_to_waiting(model, mu, searche
     assert (rig.periods_integrated > 0) == searched
     if not searched:
         assert result is None
+
+
+@pytest.mark.slow
+def test_near_a_mild_flip_the_refined_estimate_finds_the_doubled_orbit_by_newton():
+    """The fluid model at 1 mm p-p swept 1-6 Hz as in Fig. 8: at 6 Hz the period-1 orbit has flipped
+    (mu about -1.15) and its doubled orbit lies about 0.006 scales from it, where the normal form's
+    first estimate (0.017) leads Newton back onto the period-1 orbit. With the estimate refined
+    where it points, Newton finds the doubled orbit, stable, in far fewer periods than the wait that
+    found it before (113); the reference integrator started on it repeats after 2 periods (its own
+    criterion) with the same K*."""
+    from hydromount.analysis.steady_state import RigDrive, SteadyStateSolver
+
+    amplitude_pp_m = 1e-3
+    model = rig_model(load_mount("params/mount_D_fluid.yaml"), amplitude_pp_m)
+    solver = SteadyStateSolver(model, "shooting", 5)
+    orbit = None
+    for freq_hz in (1.0, 2.0, 3.0, 4.0, 5.0, 6.0):
+        orbit = solver.solve(RigDrive(freq_hz, amplitude_pp_m), initial=orbit)
+    assert orbit.method == "shooting" and orbit.repeat_periods == 2 and orbit.periodic
+    assert orbit.stable and orbit.largest_multiplier < 0.9
+    assert orbit.periods_integrated < 60
+    reference = run_rig(model, 6.0, amplitude_pp_m, initial=(orbit.state, orbit.mode))
+    assert reference.periodic and reference.repeat_periods == 2
+    k, k_ref = orbit.dynamic_stiffness, reference.dynamic_stiffness
+    assert abs(abs(k) / abs(k_ref) - 1) < 1e-4
+    assert abs(_loss_angle_deg(k) - _loss_angle_deg(k_ref)) < 0.01

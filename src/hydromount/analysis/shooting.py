@@ -86,12 +86,24 @@ converges in 3-5 where the orbit goes on (4 were too few at 2 mm p-p, 34 Hz); ne
 fails slowly (92 periods at 1 mm p-p, 39 Hz, with ten), and the period-1 orbit and its doubling are
 the next starts."""
 DOUBLING_PROBE = 0.03
-"""Where the normal form of the doubled map is probed (one plain run), in units of each state's scale
-along the flip's eigenvector; its estimate of the doubled orbit's distance is tried before
-``DOUBLING_STEPS``. (With the fixed decoupler at 2 mm p-p, 33 Hz, the orbit lies 0.042 away, and
-Newton fails from 0.1 and 0.3.)"""
+"""Where the normal form of the doubled map is first probed (one plain run), in units of each state's
+scale along the flip's eigenvector; its estimate of the doubled orbit's distance, refined
+(``DOUBLING_PROBE_REFINEMENTS``), is tried before ``DOUBLING_STEPS``. (With the fixed decoupler at
+2 mm p-p, 33 Hz, the orbit lies 0.042 away, and Newton fails from 0.1 and 0.3.)"""
 MAX_REPEAT_PERIODS = 8
 """The longest repeat shooting looks for, as the reference (subharmonics up to 8 periods)."""
+DOUBLING_PROBE_REFINEMENTS = 3
+"""Plain runs that refine the normal form's estimate of the doubled orbit's distance after the probe
+at ``DOUBLING_PROBE``: each fits the cubic term again where the last estimate put the orbit (the
+estimate from 0.03 alone is off where the map is not cubic that far out: at 1 mm p-p, 6 Hz, the
+fluid model's doubled orbit lies 0.006 away, the first estimate says 0.017, and Newton from there
+falls back onto the orbit it doubled from). They are not counted in ``DOUBLING_BUDGET_PERIODS``."""
+FALL_BACK_FRACTION = 0.1
+"""A start for a doubled orbit is given up as soon as Newton's iterate comes within this share of the
+start's distance of the orbit it doubled from (and has not converged): it is falling back onto that
+orbit (from the starts that do, the iterate comes within 1e-3 of the start's distance in two or
+three iterations; a start that finds the doubled orbit stays near its distance), and the next,
+larger start follows without the iterations that would only converge onto it."""
 
 
 FLIP_SEARCH_LIMIT = 2.0
@@ -126,6 +138,10 @@ def _unstable(multipliers: np.ndarray) -> bool:
     """Whether a non-neutral multiplier lies on or outside the unit circle."""
     mu = np.abs(multipliers[np.abs(multipliers - 1.0) >= NEUTRAL_TOLERANCE])
     return bool(mu.size and mu.max() >= 1.0)
+
+
+class _FellBack(Exception):
+    """Newton's iterate for a doubled orbit came back near the orbit it doubled from (``FALL_BACK_FRACTION``)."""
 
 
 class _NoJacobian(Exception):
@@ -421,9 +437,11 @@ class CompiledRig:
 
         Past a supercritical flip the doubled orbit lies along the multiplier's eigenvector v, at a
         distance that grows like the square root of (|mu| - 1); from z0 + s v, for a few sizes s in
-        units of each state's scale (``DOUBLING_STEPS``; a start too close to z0 converges back onto
-        it, which is then unstable under the 2m-period map too), Newton on the 2m-period map with its
-        exact Jacobian from the first step. (Not a chord from M^2 - I, M the monodromy at z0: along v
+        units of each state's scale (the normal form's estimate, :meth:`_doubled_orbit_distance`, then
+        ``DOUBLING_STEPS``; a start too close to z0 converges back onto it, which is then unstable under
+        the 2m-period map too, and is given up as soon as its iterate comes back near z0,
+        ``FALL_BACK_FRACTION``), Newton on the 2m-period map with its exact Jacobian from the first
+        step. (Not a chord from M^2 - I, M the monodromy at z0: along v
         that has the eigenvalue mu^2 - 1 > 0, where the doubled orbit's has about -2 (mu^2 - 1), so the
         chord steps the wrong way; tried, it failed at 31 and 32 Hz.) An unstable doubled orbit that doubles again is
         followed the same way, up to 8 periods (the reference's longest repeat); not looked for far
@@ -461,16 +479,11 @@ class CompiledRig:
             # The normal form of the doubled map along v: P^2(z0 + s v) - (z0 + s v) = (c s - d s^3) v,
             # c = mu^2 - 1 from the monodromy; one plain run at s0 gives d, and the orbit lies at
             # s = sqrt(c / d). Tried first, then the fixed sizes.
-            probe = along(DOUBLING_PROBE)
-            try:
-                end, end_mode, *_ = self.run(probe, mode, freq_hz, amplitude, 2 * repeat, phase)
-            except RuntimeError:
-                end_mode = -1
-            if end_mode == mode:
-                growth = ((end - probe)[unknowns] / u_scale) @ direction / (direction @ direction)
-                linear = (multipliers[k].real ** 2 - 1.0) * DOUBLING_PROBE
-                if linear - growth > 0.0:
-                    sizes = (DOUBLING_PROBE * np.sqrt(linear / (linear - growth)), *DOUBLING_STEPS)
+            estimate, refining = self._doubled_orbit_distance(along, direction, multipliers[k].real, mode, freq_hz,
+                                                              amplitude, repeat, unknowns, u_scale, phase)  # fmt: skip
+            spent += refining
+            if estimate is not None:
+                sizes = (estimate, *DOUBLING_STEPS)
             fell_back = 0.0  # the largest start that converged back onto z0: smaller ones would too
             for size in sizes:
                 if self.periods_integrated - spent > DOUBLING_BUDGET_PERIODS:
@@ -481,9 +494,12 @@ class CompiledRig:
                 self._previous_jacobian = None  # see the docstring: no chord from M^2 - I
                 try:
                     found = self._newton(trial, mode, freq_hz, amplitude, 2 * repeat, scale, tolerance,
-                                         min(max_iterations, DOUBLING_ITERATIONS), phase)  # fmt: skip
+                                         min(max_iterations, DOUBLING_ITERATIONS), phase, (z0, size))  # fmt: skip
                 except RuntimeError:  # out of the gap, chattering, too stiff: no orbit from this start
                     found = None
+                except _FellBack:
+                    fell_back = size
+                    continue
                 if found is None:
                     continue
                 if (
@@ -500,6 +516,40 @@ class CompiledRig:
                 return None
             z0, repeat = found[0], 2 * repeat
         return None
+
+    def _doubled_orbit_distance(self, along, direction, mu, mode, freq_hz, amplitude, repeat, unknowns, u_scale,
+                                phase):  # fmt: skip
+        """The normal form's estimate of the doubled orbit's distance from the orbit that flipped, in units
+        of each state's scale along the flip's eigenvector ``direction`` (None if it has none), and the
+        periods its refining runs took.
+
+        P^2(z0 + s v) - (z0 + s v) = (c s - d s^3) v, c = mu^2 - 1 from the monodromy: one plain run of
+        the 2m periods at s gives d, and the orbit lies at s = sqrt(c / d). First at ``DOUBLING_PROBE``,
+        then (``DOUBLING_PROBE_REFINEMENTS``) again at each estimate, until two agree within 10 %; the
+        last is returned. The refining runs are not the search's budget's: the caller takes them off."""
+        c = mu * mu - 1.0
+        size, estimate = DOUBLING_PROBE, None
+        spent_before = self.periods_integrated
+        for refinement in range(1 + DOUBLING_PROBE_REFINEMENTS):
+            if refinement == 1:
+                spent_before = self.periods_integrated
+            probe = along(size)
+            try:
+                end, end_mode, *_ = self.run(probe, mode, freq_hz, amplitude, 2 * repeat, phase)
+            except RuntimeError:
+                break
+            if end_mode != mode:
+                break
+            growth = ((end - probe)[unknowns] / u_scale) @ direction / (direction @ direction)
+            cubic = c * size - growth  # d s^3
+            if cubic <= 0.0:
+                break
+            new = float(np.sqrt(c * size**3 / cubic))
+            converged = estimate is not None and abs(new - size) < 0.1 * size
+            estimate, size = new, new
+            if converged:
+                break
+        return estimate, (self.periods_integrated - spent_before if refinement >= 1 else 0)
 
     def _secant_prediction(self, freq_hz, amplitude_pp_m, initial):
         """The secant predictor of a sweep in frequency: when ``initial`` is the last orbit this rig
@@ -594,16 +644,21 @@ class CompiledRig:
         self._orbit_jacobian = (mode, repeat, jacobian)
         return np.linalg.eigvals(jacobian + np.eye(unknowns.size))
 
-    def _newton(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase=0.0):
+    def _newton(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase=0.0,
+                away_from=None):  # fmt: skip
         """Newton on the period map from ``z`` in ``mode``: (orbit state, Floquet multipliers, iterations,
-        the last run) or None if it does not converge."""
+        the last run) or None if it does not converge. ``away_from`` (an orbit's state, a start's
+        distance from it in units of each state's scale): raise ``_FellBack`` once an iterate that has
+        not converged comes within ``FALL_BACK_FRACTION`` of that distance of it (the variational
+        Newton only; the finite-difference one, the independent check, runs its iterations as before)."""
         if self.jacobian == "variational":
             return self._newton_variational(z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations,
-                                            phase)  # fmt: skip
+                                            phase, away_from)  # fmt: skip
         return self._newton_finite_differences(z, mode, freq_hz, amplitude, repeat, scale, tolerance,
                                                max_iterations, phase)  # fmt: skip
 
-    def _newton_variational(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase):
+    def _newton_variational(self, z, mode, freq_hz, amplitude, repeat, scale, tolerance, max_iterations, phase,
+                            away_from=None):  # fmt: skip
         """Newton on the period map with the monodromy from the variational equations.
 
         A run that carries them (:meth:`run` with ``sensitivity``) gives the exact Jacobian of the
@@ -688,6 +743,10 @@ class CompiledRig:
                     step = (trial[unknowns] - z[unknowns]) / u_scale
                     jacobian = jacobian + np.outer(r_trial - r - jacobian @ step, step) / (step @ step)
                 z, r, end_mode = trial, r_trial, trial_mode
+                if away_from is not None and np.abs(r).max() >= tolerance:
+                    distance = np.abs((z - away_from[0])[unknowns] / u_scale).max()
+                    if distance < FALL_BACK_FRACTION * away_from[1]:
+                        raise _FellBack
                 mismatched = mismatched + 1 if end_mode != mode else 0
                 if mismatched >= MODE_MISMATCH_RUNS:
                     break  # the orbit is in another contact state at the section: the next start
