@@ -101,9 +101,10 @@ falls back onto the orbit it doubled from). They are not counted in ``DOUBLING_B
 FALL_BACK_FRACTION = 0.1
 """A start for a doubled orbit is given up as soon as Newton's iterate comes within this share of the
 start's distance of the orbit it doubled from (and has not converged): it is falling back onto that
-orbit (from the starts that do, the iterate comes within 1e-3 of the start's distance in two or
-three iterations; a start that finds the doubled orbit stays near its distance), and the next,
-larger start follows without the iterations that would only converge onto it."""
+orbit (in the fluid model's traces at 1 mm p-p, 35-39 Hz, such starts come within a few hundredths
+of their distance in two or three iterations; a start that finds the doubled orbit stays near its
+distance: at 38 Hz, 0.3 -> 0.29), and the next, larger start follows without the iterations that
+would only converge onto it."""
 
 
 FLIP_SEARCH_LIMIT = 2.0
@@ -477,8 +478,8 @@ class CompiledRig:
 
             sizes = DOUBLING_STEPS
             # The normal form of the doubled map along v: P^2(z0 + s v) - (z0 + s v) = (c s - d s^3) v,
-            # c = mu^2 - 1 from the monodromy; one plain run at s0 gives d, and the orbit lies at
-            # s = sqrt(c / d). Tried first, then the fixed sizes.
+            # c = mu^2 - 1 from the monodromy; plain runs at s give d, and the orbit lies at
+            # s = sqrt(c / d) (refined where it points). Tried first, then the fixed sizes.
             estimate, refining = self._doubled_orbit_distance(along, direction, multipliers[k].real, mode, freq_hz,
                                                               amplitude, repeat, unknowns, u_scale, phase)  # fmt: skip
             spent += refining
