@@ -6,7 +6,7 @@ The chamber's compliance c(s) has three parts (the fluid model: s = p_1 gauge [P
 c = 1 / k_1(F_1) [m/N]):
 
     c(s) = compliance (1 + (ratio - 1) w(s)) + gas offset / (s + offset)^2
-    w(s) = (1 - tanh((s - threshold) / blend)) / 2.
+    w(s) = (1 - tanh((s - threshold) / blend)) / 2 = 1 / (1 + exp(2 (s - threshold) / blend)).
 
 - Two stages: the walls' compliance, ``ratio`` times softer below the stage pressure p_v (the paper's
   multi-staged C_1(p_1)), blended smoothly over about +-5 kPa (``STAGE_BLEND_PA``) so that an
@@ -45,8 +45,14 @@ the compliance there stays finite and positive instead of dividing by zero."""
 @register_jitable
 def vacuum_stage_weight(value, threshold: float, blend: float):
     """0 above ``threshold``, 1 below, blended smoothly over about +-``blend`` (same units): how far
-    the top chamber is in its vacuum stage (scalars or numpy arrays)."""
-    return 0.5 * (1.0 - np.tanh((value - threshold) / blend))
+    the top chamber is in its vacuum stage (scalars or numpy arrays).
+
+    Computed as the logistic 1 / (1 + e^(2u)), u = (s - threshold) / blend, which equals
+    (1 - tanh u) / 2: one exp instead of tanh (whose expm1 took a third of the compiled integrator's
+    time on the fluid model), and no cancellation where w is small, as 1 - tanh u has above the
+    stage. The exponent is capped at 700 (e^700 is finite) so that arrays raise no overflow warning:
+    far above the stage w is then below 1e-304 instead of 0."""
+    return 1.0 / (1.0 + np.exp(np.minimum(2.0 * (value - threshold) / blend, 700.0)))
 
 
 @register_jitable
@@ -73,12 +79,13 @@ def chamber_compliance(value, compliance: float, ratio: float, threshold: float,
 @register_jitable
 def chamber_compliance_with_slope(value, compliance: float, ratio: float, threshold: float, blend: float,
                                   gas: float, offset: float):  # fmt: skip
-    """(c(s), dc/ds) of :func:`chamber_compliance` (scalars, one tanh for both), for the laws'
-    Jacobians: the walls' stage blend contributes -(ratio - 1) C (1 - tanh^2 u) / (2 blend), the gas
-    -2 V_g P / (s + P)^3 (0 where the partial pressure is floored)."""
-    th = np.tanh((value - threshold) / blend)
-    walls = compliance * (1.0 + (ratio - 1.0) * 0.5 * (1.0 - th))
-    walls_slope = -compliance * (ratio - 1.0) * 0.5 * (1.0 - th * th) / blend
+    """(c(s), dc/ds) of :func:`chamber_compliance` (scalars, one w for both), for the laws'
+    Jacobians: the walls' stage blend contributes (ratio - 1) C dw/ds = -2 (ratio - 1) C w (1 - w) /
+    blend (that is, -(ratio - 1) C (1 - tanh^2 u) / (2 blend)), the gas -2 V_g P / (s + P)^3 (0 where
+    the partial pressure is floored)."""
+    w = vacuum_stage_weight(value, threshold, blend)
+    walls = compliance * (1.0 + (ratio - 1.0) * w)
+    walls_slope = -2.0 * compliance * (ratio - 1.0) * w * (1.0 - w) / blend
     partial = value + offset
     floor = PARTIAL_PRESSURE_FLOOR * offset
     if partial <= floor:
