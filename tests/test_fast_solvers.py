@@ -407,3 +407,21 @@ def test_floquet_multipliers_do_not_depend_on_the_integrators_noise():
     stability = balance_stability(model, balance, solution, CompiledRig(model))
     assert shooting.method == "shooting" and shooting.stable and stability.stable
     assert abs(stability.largest_multiplier - shooting.largest_multiplier) < 5e-3
+
+
+def test_the_stages_drive_phase_is_the_sine_and_cosine_of_the_stage_time():
+    """The integrator takes one sin and cos a step and turns them to its stages by the angle-sum
+    formulas (a Taylor series below ``SMALL_ANGLE_RAD``): the stage's phase must be sin and cos of the
+    summed angle to a few units in the last place, on both sides of the series' limit and at the
+    large phases of a long record (a term of the series left out at 0.1 rad would be 3e-15)."""
+    rng = np.random.default_rng(7)
+    worst = 0.0
+    for phase in rng.uniform(-4.0, 1000.0, 300):
+        for angle in (0.0, 1e-9, -3e-5, 2e-3, 0.05, 0.0999, -0.0999, 0.1001, 0.7):
+            s, c = cc.rotated_phase(np.sin(phase), np.cos(phase), angle)
+            exact = np.longdouble(phase) + np.longdouble(angle)  # x87 extended precision: the oracle
+            worst = max(worst, abs(float(s - np.sin(exact))), abs(float(c - np.cos(exact))))
+    assert worst < 6e-16
+    drive = np.array([1e3, 62.8, 0.7])  # the vehicle's phase carries the force's offset
+    assert cc.drive_phase(cc.VEHICLE, drive, 0.25) == (np.sin(62.8 * 0.25 + 0.7), np.cos(62.8 * 0.25 + 0.7))
+    assert cc.drive_phase(cc.RIG, drive, 0.25) == (np.sin(62.8 * 0.25), np.cos(62.8 * 0.25))

@@ -10,7 +10,9 @@ impacts, release when the contact force changes sign) in one compiled loop:
 * Dormand-Prince 5(4) with step-size control on the per-state tolerance ``atol + rtol |y|``;
 * events (the gap reaching a stop in free flight, the contact force falling through zero at a stop)
   are found by bisection on the cubic Hermite interpolant of the step, and the step is cut there;
-* the same impact maps and the same release test as the reference (the law's own kernels).
+* the same impact maps and the same release test as the reference (the law's own kernels);
+* the drive's phase (sin and cos of omega t) once a step, turned to the six stages' times by the
+  angle-sum formulas (:func:`rotated_phase`), instead of a sin and a cos at every stage.
 
 Why numba: the arithmetic per step is a few dozen floating-point operations on seven states; in Python
 each step costs tens of microseconds of interpreter and solve_ivp overhead, compiled it costs well
@@ -103,13 +105,14 @@ RIG, VEHICLE = 0, 1
 
 
 @nb.njit(**_inline)
-def system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, dz):
+def system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s, c, z, mode, dz):
     """dz/dt. Rig: z = [mount (m), int F_T cos, int F_T sin]; drive = (X_a, omega). Vehicle:
     z = [x (n), v (n), mount (m), W_e, D_v]; drive = (F_0, omega, phase); mat_c, mat_k = M^-1 C, M^-1 K;
     col_f, col_m = M^-1 e_force, M^-1 (e_a - e_b); idx = (n, i_a, i_b, i_force, m), m the law's
-    number of states (its last two the work and dissipation quadratures)."""
+    number of states (its last two the work and dissipation quadratures). s, c: the drive's phase at
+    the time of z, sin and cos of omega t on the rig (of omega t + phase in the vehicle), from
+    :func:`drive_phase` or :func:`rotated_phase`."""
     if system == RIG:
-        s, c = np.sin(drive[1] * t), np.cos(drive[1] * t)
         x, v = drive[0] * s, drive[0] * drive[1] * c
         m = idx[4]
         # the mount's states lead z and dz: the law reads and writes its first m entries, so it takes
@@ -120,7 +123,7 @@ def system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, 
         dz[m + 1] = f_t * s
         return
     n, i_a, i_b, i_f, m = idx[0], idx[1], idx[2], idx[3], idx[4]
-    force = drive[0] * np.sin(drive[1] * t + drive[2])
+    force = drive[0] * s
     xc = z[i_b] - z[i_a]
     vc = z[n + i_b] - z[n + i_a]
     y = z[2 * n : 2 * n + m]
@@ -138,6 +141,43 @@ def system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, 
         dissipated += z[n + i] * cv
     dz[2 * n + m] = force * z[n + i_f]
     dz[2 * n + m + 1] = dissipated
+
+
+@nb.njit(**_inline)
+def drive_phase(system, drive, t):
+    """(sin, cos) of the drive's phase at t [s]: omega t on the rig, omega t + phase in the vehicle."""
+    angle = drive[1] * t if system == RIG else drive[1] * t + drive[2]
+    return np.sin(angle), np.cos(angle)
+
+
+SMALL_ANGLE_RAD = 0.1
+"""Below this, :func:`rotated_phase` sums the Taylor series of sin and cos (to the 9th and 10th
+powers: the first term left out is below 3e-18 of the result) instead of calling them."""
+
+
+@nb.njit(**_inline)
+def rotated_phase(s0, c0, angle):
+    """(sin, cos) of (phase + angle) from s0, c0 = sin, cos of the phase, by the angle-sum formulas:
+    the integrator's stages within a step lie at small angles omega c_i h from its start, so one sin
+    and one cos a step serve all six stages (each call costs more than one stage's law)."""
+    if abs(angle) > SMALL_ANGLE_RAD:
+        sa, ca = np.sin(angle), np.cos(angle)
+    else:
+        a2 = angle * angle
+        sa = angle * (
+            1.0 - a2 * (1.0 / 6.0) * (1.0 - a2 * (1.0 / 20.0) * (1.0 - a2 * (1.0 / 42.0) * (1.0 - a2 * (1.0 / 72.0))))
+        )
+        ca = 1.0 - a2 * 0.5 * (
+            1.0 - a2 * (1.0 / 12.0) * (1.0 - a2 * (1.0 / 30.0) * (1.0 - a2 * (1.0 / 56.0) * (1.0 - a2 * (1.0 / 90.0))))
+        )
+    return s0 * ca + c0 * sa, c0 * ca - s0 * sa
+
+
+@nb.njit(**_inline)
+def system_rhs_at(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, dz):
+    """:func:`system_rhs` at time t [s] (its phase computed there)."""
+    s, c = drive_phase(system, drive, t)
+    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s, c, z, mode, dz)
 
 
 @nb.njit(**_inline)
@@ -233,10 +273,11 @@ def integrate(
 
 
 @nb.njit(**_inline)
-def _jacobian_times(law, p, drive, t, z, mode, phi, out):
-    """out = J(t, z) phi, the rig's variational rate (the law's Jacobian at the piston's x(t), v(t))."""
-    x = drive[0] * np.sin(drive[1] * t)
-    v = drive[0] * drive[1] * np.cos(drive[1] * t)
+def _jacobian_times(law, p, drive, s, c, z, mode, phi, out):
+    """out = J(t, z) phi, the rig's variational rate (the law's Jacobian at the piston's x(t), v(t));
+    s, c = sin, cos of omega t."""
+    x = drive[0] * s
+    v = drive[0] * drive[1] * c
     law_rhs_jacobian(law, p, z, mode, x, v, phi, out)
 
 
@@ -265,8 +306,9 @@ def _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, 
     ``f_minus`` ... ``new``: the caller's scratch arrays (n_z, n_z, n_z, n_z, n, n, n x n, n x n)."""
     n = phi.shape[0]
     n_z = z_minus.shape[0]
-    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, f_minus)
-    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_plus, mode_plus, f_plus)
+    s, c = drive_phase(system, drive, t)
+    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s, c, z_minus, mode_minus, f_minus)
+    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s, c, z_plus, mode_plus, f_plus)
     for i in range(n):
         gradient[i] = 0.0
         for j in range(n):
@@ -368,9 +410,10 @@ def _integrate_loop(
         slack = 1e-9 * law_gap_length(law, p)
         if a_start > slack or b_start < -slack:
             return mode, h, switches, impact_loss, 3
-    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
+    s0, c0 = drive_phase(system, drive, t)
+    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s0, c0, z, mode, k[0])
     if n_s > 0:
-        _jacobian_times(law, p, drive, t, z, mode, phi, dphi[0])
+        _jacobian_times(law, p, drive, s0, c0, z, mode, phi, dphi[0])
     steps = 0
     while t < t1:
         if h > t1 - t:
@@ -381,14 +424,16 @@ def _integrate_loop(
         if steps > max_steps:
             return mode, h, switches, impact_loss, 4
         # One Dormand-Prince step (k[0] holds f(t, z), FSAL).
+        s0, c0 = drive_phase(system, drive, t)
         for stage in range(1, 7):
+            s_stage, c_stage = rotated_phase(s0, c0, drive[1] * (_C[stage] * h))
             for i in range(n_z):
                 acc = z[i]
                 for j in range(stage):
                     acc += h * _A[stage, j] * k[j, i]
                 tmp[i] = acc
-            system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t + _C[stage] * h, tmp,
-                       mode, rate)  # fmt: skip
+            system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s_stage, c_stage, tmp, mode,
+                       rate)  # fmt: skip
             for i in range(n_z):
                 k[stage, i] = rate[i]
             if n_s > 0:
@@ -416,7 +461,8 @@ def _integrate_loop(
                         for i in range(n_s):
                             for j in range(n_s):
                                 phi_stage[i, j] += weight * dphi[r, i, j]
-                _jacobian_times(law, p, drive, t + _C[stage] * h, stage_z[stage], mode, phi_stage, dphi[stage])
+                s_stage, c_stage = rotated_phase(s0, c0, drive[1] * (_C[stage] * h))  # the state's stage phase
+                _jacobian_times(law, p, drive, s_stage, c_stage, stage_z[stage], mode, phi_stage, dphi[stage])
         if n_s > 0 and control and error <= 1.0:
             # phi's own error estimate in the step's acceptance (as CVODES's errconS). Where the step
             # size is limited by stability, not accuracy (a stiff mode the state has long forgotten, as
@@ -526,12 +572,13 @@ def _integrate_loop(
         switches += 1
         if switches > max_switches:
             return mode, h, switches, impact_loss, 1
-        system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z, mode, k[0])
+        s0, c0 = drive_phase(system, drive, t)
+        system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s0, c0, z, mode, k[0])
         if n_s > 0:
             _saltation(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t, z_minus, mode_minus, z,
                        mode, hit, rtol, atol, phi, vectors[5], vectors[6], vectors[7], vectors[8],
                        sensitivity_vectors[0], sensitivity_vectors[1], matrices[2], matrices[3])  # fmt: skip
-            _jacobian_times(law, p, drive, t, z, mode, phi, dphi[0])
+            _jacobian_times(law, p, drive, s0, c0, z, mode, phi, dphi[0])
     return mode, h, switches, impact_loss, 0
 
 
@@ -541,8 +588,8 @@ def sample_rates(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx
     n = idx[0]
     offset = _mount_offset(system, idx)
     for k in range(t_s.shape[0]):
-        system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t_s[k], states[k], modes[k],
-                   rates[k])  # fmt: skip
+        system_rhs_at(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t_s[k], states[k], modes[k],
+                      rates[k])  # fmt: skip
         y = states[k, offset : offset + idx[4]]
         if system == RIG:
             s = np.sin(drive[1] * t_s[k])
