@@ -82,10 +82,14 @@ def test_variational_monodromy_matches_central_differences(case):
 @pytest.mark.parametrize("amplitude_pp_m", [2e-3, 3e-3])
 def test_multipliers_do_not_move_with_the_integration_tolerance(amplitude_pp_m):
     """At 1 Hz (about 2600 steps a period) the variational largest multiplier moves by less than 1e-3
-    between rtol 1e-8 and 1e-10; at 3 mm p-p the finite-difference one moves towards it. (With the
-    unbounded mount D the finite-difference one moved by more than 1e-2, the step-size control's noise
-    over the long period divided by the difference step; with the cavitating one, A24, by 2e-4, and it
-    stays 0.008 above the variational 0.071, so that part is no longer asserted.)"""
+    between rtol 1e-8 and 1e-10, and at 3 mm p-p the finite-difference one agrees with it to 0.01.
+    (With the unbounded mount D the finite-difference one moved by more than 1e-2, the step-size
+    control's noise over the long period divided by the difference step. With the cavitating one,
+    A24, it stays about 0.008 above the variational 0.071 at both tolerances and moves by up to 1e-3
+    between them, up or down with the last bits of the arithmetic: 0.0797 -> 0.0789 before the
+    stages' drive phase came from the angle-sum formulas and the vacuum stage's weight from exp
+    instead of tanh, 0.0787 -> 0.0789 after. So whether it moves towards the variational one is a coin
+    toss, not asserted; its distance is.)"""
     model = rig_model(load_mount("params/mount_D_fluid.yaml"), amplitude_pp_m)
     largest = {}
     for jacobian in ("variational", "finite_differences"):
@@ -94,9 +98,8 @@ def test_multipliers_do_not_move_with_the_integration_tolerance(amplitude_pp_m):
             largest[jacobian, rtol] = orbit.largest_multiplier
     assert abs(largest["variational", 1e-8] - largest["variational", 1e-10]) < 1e-3, largest
     if amplitude_pp_m == 3e-3:
-        assert abs(largest["finite_differences", 1e-10] - largest["variational", 1e-10]) < abs(
-            largest["finite_differences", 1e-8] - largest["variational", 1e-10]
-        ), largest
+        for rtol in (1e-8, 1e-10):
+            assert abs(largest["finite_differences", rtol] - largest["variational", 1e-10]) < 0.01, largest
 
 
 @pytest.mark.slow
