@@ -586,6 +586,42 @@ def test_bench_times_each_fast_solver_by_the_median_of_its_repeats(monkeypatch):
         bench.grid_benchmark(cases, np.array([1.0]), [2e-3], say=lambda line: None, repeats=0)
 
 
+def test_bench_interleaves_the_fast_repeats_with_the_references_columns(monkeypatch):
+    """Column by column: each fast solver once just before the reference's sweep of an amplitude and
+    its other repeats just after it, so that the fast path's snapshots of a shared machine's load are
+    spread over the reference's run; a column's time is the median of its repeats and the whole
+    grid's the sum of those medians."""
+    import numpy as np
+    import pandas as pd
+
+    from hydromount.studies import bench
+
+    costs = {("shooting", 1e-3): iter([1.0, 9.0, 2.0]), ("shooting", 2e-3): iter([4.0, 3.0, 30.0]),
+             ("reference", 1e-3): iter([100.0]), ("reference", 2e-3): iter([200.0])}  # fmt: skip
+    calls = []
+
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+        (amplitude,) = amplitudes_pp_m
+        calls.append((solver, amplitude * 1e3))
+        table = pd.DataFrame({"amplitude_pp_mm": amplitude * 1e3, "freq_hz": freq_hz, "magnitude_N_per_m": 1e5,
+                              "loss_angle_deg": 5.0, "stable": True, "periodic": True})  # fmt: skip
+        return table, next(costs[solver, amplitude])
+
+    monkeypatch.setattr(bench, "_sweep", fake_sweep)
+    monkeypatch.setattr(bench, "rig_model", lambda spec, amplitude: None)
+    monkeypatch.setattr(bench, "stiffness_sweep", lambda *args, **kwargs: None)
+    cases = {"fluid": (object(), ("shooting", "reference"))}
+    table = bench.grid_benchmark(cases, np.array([1.0, 2.0]), [1e-3, 2e-3], say=lambda line: None, repeats=3)
+    assert calls == [("shooting", 1.0), ("reference", 1.0), ("shooting", 1.0), ("shooting", 1.0),
+                     ("shooting", 2.0), ("reference", 2.0), ("shooting", 2.0), ("shooting", 2.0)]  # fmt: skip
+    shooting = table[table["solver"] == "shooting"].set_index("amplitude_pp_mm", drop=False)
+    whole = shooting[shooting["amplitude_pp_mm"].isna()].iloc[0]
+    assert whole["seconds"] == pytest.approx(2.0 + 4.0)  # the columns' medians
+    assert whole["ratio_to_reference"] == pytest.approx(300.0 / 6.0)
+    assert (whole["seconds_min"], whole["seconds_max"]) == (5.0, 32.0)  # the repeats' sums: 5, 12, 32
+    assert shooting[shooting["amplitude_pp_mm"] == 2.0].iloc[0]["ratio_to_reference"] == pytest.approx(50.0)
+
+
 def test_bench_refuses_an_unknown_model_before_any_work(capsys):
     """``--models`` names only the bench's cases; a typo is a usage error naming the option and the
     models there are, before any sweep runs."""

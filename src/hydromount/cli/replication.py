@@ -166,8 +166,8 @@ def add_bench(sub) -> None:
     )  # fmt: skip
     p.add_argument(
         "--repeats", type=int, default=3,
-        help="sweeps of each fast solver, its time their median; the first before the reference, the rest after "
-        "(default: %(default)s)",
+        help="sweeps of each amplitude's column by each fast solver, its time their median; the first just before "
+        "the reference's sweep of that column, the rest just after it (default: %(default)s)",
     )  # fmt: skip
     p.add_argument("--pipeline", action="store_true", help="also time the whole pipeline both ways (slow)")
     p.add_argument("--cores", type=int, default=2, help="cores for the pipeline runs (default: %(default)s)")

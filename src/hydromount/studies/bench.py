@@ -72,12 +72,16 @@ def grid_benchmark(
     does not converge at 1 Hz, 0.3 mm p-p) gets a row with its ``failure`` and no timing; the other
     solvers go on. A failing reference ends the benchmark (there is nothing to compare with).
 
-    Each fast solver sweeps the grid ``repeats`` times, once before the reference and the rest after it,
-    and its time (per column, and the whole grid's) is the median over them (``seconds_min`` and
-    ``seconds_max`` give the spread); the reference, minutes to hours long, runs once. Why: a fast sweep
-    takes seconds, a snapshot of a shared machine's load, while the reference's run averages that load
-    over its whole length; the same code's fast sweep took 3.2 to 5.3 s in runs minutes apart. Every
-    repeat must give the same table to the last bit (``repeats_identical``): the paths are
+    Each fast solver sweeps each amplitude's column ``repeats`` times, once just before the
+    reference's sweep of that column and the rest just after it, and its time (per column, and the
+    whole grid's: the sum of the columns' medians) is the median over them (``seconds_min`` and
+    ``seconds_max`` give the spread of the whole grid's sums of one repeat each); the reference,
+    minutes to hours long, runs once. Why: a fast sweep takes seconds, a snapshot of a shared
+    machine's load, while the reference's run averages that load over its whole length; the same
+    code's fast sweep took 3.2 to 5.3 s in runs minutes apart, and one 3 Hz period of the fluid model
+    0.48 to 0.75 ms in runs a minute apart (same process layout). Interleaved column by column, the
+    fast path's snapshots are spread over the reference's run instead of bunched at its two ends.
+    Every repeat must give the same table to the last bit (``repeats_identical``): the paths are
     deterministic, so a difference would be a bug, reported and not hidden.
 
     What is timed is the steady-state solve of each point, the same for every solver: the models are
@@ -94,39 +98,45 @@ def grid_benchmark(
         if "shooting" in solvers:  # compile (or load the compiled cache) before any clock starts
             stiffness_sweep(spec, freq_hz[:2], amplitudes_pp_m[:1], label, "shooting")
         fast = [solver for solver in solvers if solver != "reference"]
-        order = [*fast, "reference", *(fast * (repeats - 1))]
-        tables, columns, seconds, failures, identical = {}, {}, {}, {}, {}
-        for solver in order:
-            if solver in failures:
-                continue
-            try:  # amplitude by amplitude (each its own sweep in frequency, as in one): the columns' cost
-                parts = [_sweep(spec, freq_hz, [amplitude], solver, label) for amplitude in amplitudes_pp_m]
-            except RuntimeError as exc:  # a fast path that fails somewhere is a result, not a crash
-                if solver == "reference":
-                    raise
-                failures[solver] = str(exc)
-                say(f"  {label:12s} {solver:10s} failed: {exc}")
-                continue
-            found = [table.set_index(["amplitude_pp_mm", "freq_hz"]) for table, _ in parts]
-            if solver in columns:
-                identical[solver] = identical[solver] and all(
-                    a.equals(b) for a, b in zip(found, columns[solver], strict=True)
-                )
-            else:
-                columns[solver], identical[solver] = found, True
-                tables[solver] = pd.concat(found)
-            seconds.setdefault(solver, []).append([spent for _, spent in parts])
-            say(f"  {label:12s} {solver:10s} {len(tables[solver])} points in {sum(seconds[solver][-1]):8.1f} s")
+        runs_of = {solver: (1 if solver == "reference" else repeats) for solver in solvers}
+        columns = {solver: [] for solver in solvers}
+        seconds = {solver: np.full((runs_of[solver], len(amplitudes_pp_m)), np.nan) for solver in solvers}
+        failures, identical = {}, dict.fromkeys(solvers, True)
+        for k, amplitude in enumerate(amplitudes_pp_m):
+            order = [*((solver, 0) for solver in fast), ("reference", 0)]
+            order += [(solver, run) for run in range(1, repeats) for solver in fast]
+            for solver, run in order:
+                if solver in failures:
+                    continue
+                try:  # each amplitude its own sweep in frequency, as in one: the columns' cost
+                    table, spent = _sweep(spec, freq_hz, [amplitude], solver, label)
+                except RuntimeError as exc:  # a fast path that fails somewhere is a result, not a crash
+                    if solver == "reference":
+                        raise
+                    failures[solver] = str(exc)
+                    say(f"  {label:12s} {solver:16s} failed: {exc}")
+                    continue
+                found = table.set_index(["amplitude_pp_mm", "freq_hz"])
+                if run == 0:
+                    columns[solver].append(found)
+                else:
+                    identical[solver] = identical[solver] and found.equals(columns[solver][k])
+                seconds[solver][run, k] = spent
+            timed = ", ".join(
+                f"{solver} {np.median(seconds[solver][:, k]):.3g} s" for solver in solvers if solver not in failures
+            )
+            say(f"  {label:12s} {amplitude * 1e3:g} mm p-p, {len(freq_hz)} points: {timed}")
+        tables = {solver: pd.concat(columns[solver]) for solver in solvers if solver not in failures}
         reference = tables["reference"]
         for solver in solvers:
             if solver in failures:
                 rows.append({"model": label, "solver": solver, "points": 0, "failure": failures[solver]})
                 continue
-            runs = np.array(seconds[solver])  # (repeats, amplitudes) [s]
-            reference_runs = np.array(seconds["reference"][0])
+            runs = seconds[solver]  # (repeats, amplitudes) [s]
+            reference_runs = seconds["reference"][0]
             spread = {"repeats": len(runs), "repeats_identical": identical[solver]}
-            totals = runs.sum(axis=1)
-            row = _comparison(label, solver, tables[solver], reference, float(np.median(totals)),
+            totals = runs.sum(axis=1)  # the whole grid's time in each repeat (for the spread)
+            row = _comparison(label, solver, tables[solver], reference, float(np.median(runs, axis=0).sum()),
                               float(reference_runs.sum()))  # fmt: skip
             rows.append({**row, **spread, "seconds_min": float(totals.min()), "seconds_max": float(totals.max())})
             if len(amplitudes_pp_m) > 1:
