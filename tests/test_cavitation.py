@@ -58,6 +58,25 @@ def test_the_chamber_law_is_consistent(chamber):
     assert np.allclose(no_gas.compliance_at(s), chamber.compliance * (1 + (chamber.ratio - 1) * weight), rtol=1e-14)
 
 
+@pytest.mark.parametrize("ratio", [4.0, 1.0, 1e3])
+@pytest.mark.parametrize("gas", [0.0, 1e-8])
+def test_the_chamber_stiffness_is_the_reciprocal_of_its_compliance(chamber, ratio, gas):
+    """The compiled laws' 1 / c(s) in one division (:func:`chamber_stiffness`, two branches either side
+    of the stage) is 1 / :func:`chamber_compliance` to rounding: across the stage, far on either side,
+    at the gas's floor below the vapour pressure (a Newton trial's state), with a thousandfold
+    softer stage and with no stage or no gas at all."""
+    from hydromount.mounts.top_chamber import chamber_compliance, chamber_stiffness
+
+    law = (chamber.compliance, ratio, chamber.threshold, chamber.blend, gas, chamber.offset)
+    knee = chamber.threshold + np.array([-1e-9, 0.0, 1e-9])
+    values = np.concatenate([np.linspace(-1.5 * chamber.offset, 5e5, 2001), knee, [-1e9, 1e9, 1e300]])
+    stiffness = np.array([chamber_stiffness(value, *law) for value in values])
+    assert np.all(np.isfinite(stiffness)) and np.all(stiffness > 0)
+    with np.errstate(over="ignore"):  # the compliance's own P^2 at 1e300 Pa (its gas term is then 0)
+        compliance = chamber_compliance(values, *law)
+    assert np.allclose(stiffness * compliance, 1.0, rtol=0, atol=2e-15)
+
+
 def test_the_recalibrated_mount_gives_back_mount_d():
     """The quasi-linear estimate from the cavitating model's virtual measurement at 2 mm p-p, on the
     calibration's 15 frequencies, gives back the paper's mount D: every parameter within 1 %, b_r

@@ -56,8 +56,8 @@ from hydromount.mounts.flow_passage import describing_resistance, passage_loss_s
 from hydromount.mounts.top_chamber import (
     STAGE_BLEND_PA,
     TopChamber,
-    chamber_compliance,
     chamber_compliance_with_slope,
+    chamber_stiffness,
     gas_partial_pressure,
 )
 from hydromount.params import FluidMountSpec
@@ -164,12 +164,11 @@ def parameter_vector(parameters: EffectiveParameters) -> np.ndarray:
 def top_stiffness(p, f1):
     """k_1(F_1) [N/m]: the top chamber of the fluid model, k_1 / ratio in the vacuum stage and softened
     without bound by its free gas as F_1 nears A_r times the vapour pressure (gauge)."""
-    # c(F_1) k_1, the compliance relative to the upper stage's 1 / k_1: without gas this is exactly
-    # k_1 / stage factor, the law as it was before the gas
-    relative = chamber_compliance(
+    # k_1 / (c(F_1) k_1), c k_1 the compliance relative to the upper stage's 1 / k_1 (without gas
+    # k_1 / stage factor, the law as it was before the gas), in one division
+    return p[K_1] * chamber_stiffness(
         f1, 1.0, p[VACUUM_RATIO], p[F1_VACUUM], p[F1_BLEND], p[K_1] * p[GAS_STROKE], p[F1_GAS_OFFSET]
     )
-    return p[K_1] / relative
 
 
 @_kernel

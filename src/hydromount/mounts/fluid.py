@@ -47,6 +47,7 @@ from hydromount.mounts.top_chamber import (
     TopChamber,
     chamber_compliance,
     chamber_compliance_with_slope,
+    chamber_stiffness,
 )
 from hydromount.params import FluidMountSpec
 
@@ -101,6 +102,13 @@ def top_compliance(p, p1):
 
 
 @_kernel
+def top_stiffness(p, p1):
+    """1 / C_1(p_1) [N/m^5] of :func:`top_compliance`, with one division (the rate of p_1 divides by
+    C_1 at every stage of the integrators)."""
+    return chamber_stiffness(p1, p[C_1], p[VACUUM_RATIO], p[P_V], p[BLEND], p[GAS], p[GAS_OFFSET])
+
+
+@_kernel
 def rhs(p, y, mode, x, v, dy):
     """dy/dt (7) in ``mode`` (0 free, 1 upper, 2 lower) at piston displacement x [m], velocity v [m/s]:
     Eqs. (2)-(5), and the rates of the work and dissipation quadratures [W]."""
@@ -126,7 +134,7 @@ def rhs(p, y, mode, x, v, dy):
 def _chamber_rates(p, y, x, v, q_i, q_d, dy):
     """The rates of p_1, p_2 (Eqs. 2-3), of the plate's swept volume and of the input work, for the
     passages' flows q_i and q_d (q_d = 0 at a stop)."""
-    dy[P1] = (p[A_R] * v - q_i - q_d) / top_compliance(p, y[P1])
+    dy[P1] = (p[A_R] * v - q_i - q_d) * top_stiffness(p, y[P1])
     dy[P2] = (q_i + q_d) / p[C_2]
     dy[V_D] = q_d
     dy[WORK] = transmitted_force(p, y, x, v) * v

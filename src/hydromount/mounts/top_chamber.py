@@ -20,8 +20,9 @@ c = 1 / k_1(F_1) [m/N]):
   (paper_notes.md, A24). gas = 0 is the law without the bound.
 
 :func:`vacuum_stage_weight` (w), :func:`stage_factor` and :func:`chamber_compliance` (c) are plain
-Python on scalars or numpy arrays and, through numba's ``register_jitable``, the same source inside
-the compiled law kernels: one statement for every path. :func:`chamber_volume` and
+Python on scalars or numpy arrays (:func:`chamber_stiffness`, 1 / c in one division, on scalars) and,
+through numba's ``register_jitable``, the same source inside the compiled law kernels: one statement
+for every path. :func:`chamber_volume` and
 :func:`chamber_energy` are its integrals in closed form (the chamber's volume change and its stored
 energy), for the conserved quantities and the energy balance. :class:`TopChamber` holds one
 chamber's six numbers for the Python side.
@@ -74,6 +75,28 @@ def chamber_compliance(value, compliance: float, ratio: float, threshold: float,
     """c(s) (module docstring): C_1(p_1) [m^5/N], or 1 / k_1(F_1) [m/N] (scalars or numpy arrays)."""
     partial = gas_partial_pressure(value, offset)
     return compliance * stage_factor(value, ratio, threshold, blend) + gas * offset / (partial * partial)
+
+
+@register_jitable
+def chamber_stiffness(value, compliance: float, ratio: float, threshold: float, blend: float, gas: float,
+                      offset: float):  # fmt: skip
+    """1 / c(s) of :func:`chamber_compliance`, with one division instead of its three (scalars; the
+    rates of the compiled laws divide by c at every stage). With e = exp(-2 |u|) <= 1, the walls'
+    factor 1 + (ratio - 1) w is (1 + ratio e) / (1 + e) above the stage (u > 0, w = e / (1 + e)) and
+    (ratio + e) / (1 + e) below it (w = 1 / (1 + e)); with P the gas's partial pressure,
+    1 / c = (1 + e) P^2 / (compliance (walls' numerator) P^2 + gas offset (1 + e))."""
+    u = (value - threshold) / blend
+    partial = gas_partial_pressure(value, offset)
+    if u > 0.0:
+        e = np.exp(-2.0 * u)
+        walls = 1.0 + ratio * e
+    else:
+        e = np.exp(2.0 * u)
+        walls = ratio + e
+    if partial > 1e150:  # P^2 would overflow (a wild trial state); the gas's part is nil there
+        return (1.0 + e) / (compliance * walls)
+    partial_sq = partial * partial
+    return (1.0 + e) * partial_sq / (compliance * walls * partial_sq + gas * offset * (1.0 + e))
 
 
 @register_jitable
