@@ -174,3 +174,39 @@ def test_near_a_mild_flip_the_refined_estimate_finds_the_doubled_orbit_by_newton
     k, k_ref = orbit.dynamic_stiffness, reference.dynamic_stiffness
     assert abs(abs(k) / abs(k_ref) - 1) < 1e-4
     assert abs(_loss_angle_deg(k) - _loss_angle_deg(k_ref)) < 0.01
+
+
+def test_a_chance_return_near_an_unstable_cycle_is_not_a_repeat():
+    """The wait's criterion (:func:`hydromount.analysis.rig._repeat_length`): a trajectory that
+    shadows an unstable 8-period cycle, its distance from it doubling every period, comes back to
+    within the tolerance after 8 periods at two period ends in a row; that is not a repeat (the old
+    criterion took it). A settling 8-period cycle (the distance halving every period) is, once all of
+    its last 9 ends are within the tolerance; a 1-period one after two; the mode counts too."""
+    from hydromount.analysis.rig import _repeat_length
+
+    rng = np.random.default_rng(3)
+    cycle = rng.normal(size=(8, 5))  # the cycle's 8 period-end states (units of the states' scales)
+    direction = rng.normal(size=5)
+
+    def history(distances, modes=None):
+        return [(cycle[k % 8] + d * direction, "free" if modes is None else modes[k]) for k, d in enumerate(distances)]
+
+    tolerance = 1e-5
+    # shadowing: far, then passing 2e-6 from the cycle at period 20, then leaving it (x2 a period)
+    shadow = [0.1] * 12 + [2e-6 * 2.0 ** (k - 20) for k in range(12, 30)]
+    passes = [n for n in range(12, 31) if _repeat_length(history(shadow[:n]), tolerance, 8)]
+    assert passes == []
+    two_ends = [n for n in range(12, 31)
+                if all(np.abs(history(shadow[:n])[-j][0] - history(shadow[:n])[-j - 8][0]).max() < tolerance
+                       for j in (1, 2))]  # fmt: skip
+    assert two_ends  # the chance return the old criterion (two ends) took
+    settling = [0.5**k for k in range(40)]
+    found = [n for n in range(2, 41) if _repeat_length(history(settling[:n]), tolerance, 8) == 8]
+    assert found and all(
+        np.abs(history(settling[: found[0]])[-j][0] - history(settling[: found[0]])[-j - 8][0]).max() < tolerance
+        for j in range(1, 10)
+    )
+    one = [(np.ones(5) * (1 + 0.5**k), "free") for k in range(40)]
+    assert _repeat_length(one[:25], tolerance, 8) == 1
+    modes = ["free", "upper"] * 20  # states that repeat every period, modes every two
+    assert _repeat_length([(np.ones(5), modes[k]) for k in range(20)], tolerance, 8) == 2

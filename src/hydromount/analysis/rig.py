@@ -5,7 +5,8 @@ the peak-to-peak displacement (the paper's Fig. 8 quotes X_pp; paper_notes.md, A
 starts at rest (or from a given state) and is integrated one period at a time until its state at
 the period boundaries repeats: after m periods (m = 1 normally; m > 1 is a subharmonic response,
 where the decoupler does not visit the same stops every period), to ``tolerance`` of each state's
-scale, for two boundaries in a row and in the same mode. Periodicity is detected, never assumed.
+scale and in the same mode, at every boundary of the last repetition and one more (m + 1 in a row:
+two for m = 1). Periodicity is detected, never assumed.
 
 The dynamic stiffness is the first harmonic of the transmitted force over that of the
 displacement, K*(f, X) = F_T1 / X_1, with |K*| and the loss angle arg K* [deg].
@@ -145,13 +146,22 @@ def run_rig(
 
 def _repeat_length(history, tolerance: float, max_subharmonic: int) -> int:
     """The smallest m <= max_subharmonic such that the period-end states repeat after m periods,
-    for the last two period ends; 0 if none."""
+    for each of the last m + 1 period ends (the last two for m = 1); 0 if none.
+
+    Why m + 1 and not two for every m: a response that does not settle passes near the unstable
+    cycles inside its attractor, and can come back to within ``tolerance`` of itself after m periods
+    at two ends in a row by chance. At 1 mm p-p, 3 Hz the fluid model once did so after 8 periods,
+    and was reported as an 8-period steady state; integrated on from there, its 8-period returns
+    grew period by period (an unstable cycle, shadowed for a while). Over a whole repetition such a
+    chance return would have to be far closer, while a settled cycle stays within tolerance once it
+    is there (it costs m - 1 periods more to confirm; tests/test_period_doubling.py)."""
     for m in range(1, max_subharmonic + 1):
-        if len(history) < m + 3:
+        ends = 2 if m == 1 else m + 1
+        if len(history) < m + ends + 1:
             break
         if all(
             history[-j][1] == history[-j - m][1] and np.abs(history[-j][0] - history[-j - m][0]).max() < tolerance
-            for j in (1, 2)
+            for j in range(1, ends + 1)
         ):
             return m
     return 0

@@ -835,7 +835,8 @@ class CompiledRig:
 
     def _by_waiting(self, z, mode, freq_hz, amplitude_pp_m, start_period, scale, max_periods=150,
                     tolerance=1e-5, max_subharmonic=8, average_periods=40):  # fmt: skip
-        """The reference's criterion (period-end states repeating after m periods, twice in a row)."""
+        """The reference's criterion (period-end states repeating after m periods at each of the last
+        m + 1 period ends, two for m = 1: :func:`hydromount.analysis.rig._repeat_length`)."""
         from hydromount.analysis.rig import _repeat_length
 
         amplitude = 0.5 * amplitude_pp_m
