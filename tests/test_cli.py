@@ -477,7 +477,7 @@ def test_bench_records_a_fast_solver_that_fails_and_goes_on(monkeypatch):
 
     from hydromount.studies import bench
 
-    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label="", solutions=None):
         if solver == "harmonic_balance":
             raise RuntimeError("harmonic balance did not converge at 1 Hz")
         points = [(a * 1e3, f) for a in amplitudes_pp_m for f in freq_hz]
@@ -519,7 +519,7 @@ def test_bench_times_each_amplitude_column_from_the_same_runs(monkeypatch):
 
     cost = {("shooting", 1e-3): 0.5, ("shooting", 2e-3): 2.0, ("reference", 1e-3): 100.0, ("reference", 2e-3): 100.0}
 
-    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label="", solutions=None):
         (amplitude,) = amplitudes_pp_m
         off = 0.002 if (solver, amplitude) == ("shooting", 2e-3) else 0.0
         table = pd.DataFrame(
@@ -561,7 +561,7 @@ def test_bench_times_each_fast_solver_by_the_median_of_its_repeats(monkeypatch):
     costs = {"shooting": iter([0.5, 5.0, 0.6]), "harmonic_balance": iter([1.0, 1.0, 1.0]), "reference": iter([100.0])}
     calls = []
 
-    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label="", solutions=None):
         calls.append(solver)
         # the balance's third run moves one point: a repeat that is not the first's table
         off = 1e-12 if solver == "harmonic_balance" and calls.count(solver) == 3 else 0.0
@@ -600,7 +600,7 @@ def test_bench_interleaves_the_fast_repeats_with_the_references_columns(monkeypa
              ("reference", 1e-3): iter([100.0]), ("reference", 2e-3): iter([200.0])}  # fmt: skip
     calls = []
 
-    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label=""):
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label="", solutions=None):
         (amplitude,) = amplitudes_pp_m
         calls.append((solver, amplitude * 1e3))
         table = pd.DataFrame({"amplitude_pp_mm": amplitude * 1e3, "freq_hz": freq_hz, "magnitude_N_per_m": 1e5,
@@ -620,6 +620,51 @@ def test_bench_interleaves_the_fast_repeats_with_the_references_columns(monkeypa
     assert whole["ratio_to_reference"] == pytest.approx(300.0 / 6.0)
     assert (whole["seconds_min"], whole["seconds_max"]) == (5.0, 32.0)  # the repeats' sums: 5, 12, 32
     assert shooting[shooting["amplitude_pp_mm"] == 2.0].iloc[0]["ratio_to_reference"] == pytest.approx(50.0)
+
+
+def test_bench_runs_on_a_settled_reference_point_that_a_fast_path_disagrees_with(monkeypatch):
+    """Where the reference settled but a fast path is more than the tolerance (0.5 %, 0.5 deg) from
+    it, the reference's own end state is run on (``_run_on``, outside the clocks): if its K* then
+    moves beyond the tolerance, the point is no steady state of the reference, left out of the
+    settled deviation, counted, and the fast path compared with where the run went; if it stays, the
+    disagreement stands in the settled deviation. Only such points are run on."""
+    import numpy as np
+    import pandas as pd
+
+    from hydromount.studies import bench
+
+    angles = {"shooting": [5.0, 6.0, 7.0, 5.0], "reference": [5.0, 5.0, 5.0, 5.0]}
+
+    def fake_sweep(spec, freq_hz, amplitudes_pp_m, solver, label="", solutions=None):
+        (amplitude,) = amplitudes_pp_m
+        table = pd.DataFrame({"amplitude_pp_mm": amplitude * 1e3, "freq_hz": freq_hz, "magnitude_N_per_m": 1e5,
+                              "loss_angle_deg": angles[solver], "stable": True, "periodic": [True, True, True, False],
+                              "repeat_periods": [1, 2, 1, 40]})  # fmt: skip
+        if solutions is not None:
+            solutions.extend(f"end state at {f:g} Hz" for f in freq_hz)
+        return table, {"shooting": 0.5, "reference": 100.0}[solver]
+
+    ran_on = []
+
+    def fake_run_on(spec, solution, record_periods):
+        ran_on.append((solution, record_periods))
+        # 2 Hz: the reference's trajectory goes on to 6.1 deg; 3 Hz: it stays at 5 deg
+        angle = 6.1 if solution.startswith("end state at 2 ") else 5.0
+        return 1e5 * np.exp(1j * np.radians(angle))
+
+    monkeypatch.setattr(bench, "_sweep", fake_sweep)
+    monkeypatch.setattr(bench, "_run_on", fake_run_on)
+    monkeypatch.setattr(bench, "rig_model", lambda spec, amplitude: None)
+    monkeypatch.setattr(bench, "stiffness_sweep", lambda *args, **kwargs: None)
+    cases = {"fluid": (object(), ("shooting", "reference"))}
+    table = bench.grid_benchmark(cases, np.array([1.0, 2.0, 3.0, 4.0]), [2e-3], say=lambda line: None, repeats=1)
+    assert ran_on == [("end state at 2 Hz", 2), ("end state at 3 Hz", 1)]  # not 1 Hz (agrees), not 4 Hz (not periodic)
+    row = table[table["solver"] == "shooting"].iloc[0]
+    assert row["reference_points_run_on"] == 1
+    assert row["max_loss_angle_difference_deg_settled"] == pytest.approx(2.0)  # 3 Hz: the reference stayed
+    assert row["max_loss_angle_difference_deg_run_on"] == pytest.approx(0.1, abs=1e-9)
+    assert row["max_loss_angle_difference_deg"] == pytest.approx(2.0)
+    assert row["unsettled_reference_points"] == 1
 
 
 def test_bench_refuses_an_unknown_model_before_any_work(capsys):

@@ -210,3 +210,56 @@ def test_a_chance_return_near_an_unstable_cycle_is_not_a_repeat():
     assert _repeat_length(one[:25], tolerance, 8) == 1
     modes = ["free", "upper"] * 20  # states that repeat every period, modes every two
     assert _repeat_length([(np.ones(5), modes[k]) for k in range(20)], tolerance, 8) == 2
+
+
+def test_the_reference_s_criterion_takes_a_state_near_the_unstable_orbit_that_running_on_leaves(model):
+    """Just past the flip (31 Hz: the period-1 orbit's multiplier is -1.02), a state 1e-4 of the
+    states' scales from that unstable orbit, along the flip's eigenvector, repeats after 2 periods to
+    |mu^2 - 1| times that distance: the reference's criterion (:func:`hydromount.analysis.rig.
+    _repeat_length`) takes it for a 2-period steady state within a few periods. Run on
+    (:meth:`CompiledRig.run_on`, ``RUN_ON_PERIODS`` as the bench does), the trajectory leaves it for the stable
+    2-period orbit that shooting finds (Newton on the 2-period map): to 2e-4 and 0.05 deg, the
+    tolerance of the 1000-period wait of the test above. A stable orbit (30 Hz) run on as long
+    stays where it is (to 2e-4 and 0.01 deg: the conserved volume's drift)."""
+    from hydromount.analysis.rig import _repeat_length
+    from hydromount.studies.bench import HELD_TO, RUN_ON_PERIODS
+
+    rig = CompiledRig(model)
+    amplitude = 0.5 * AMPLITUDE_PP_M
+    neighbour = rig.steady_state(30.0, AMPLITUDE_PP_M)
+    doubled = rig.steady_state(31.0, AMPLITUDE_PP_M, initial=(neighbour.state, neighbour.mode))
+    assert doubled.repeat_periods == 2 and doubled.stable
+    scale = model.state_scale(amplitude)[: rig.n_periodic]
+    mode = cc.MODE_CODES[neighbour.mode]
+    start = np.concatenate([neighbour.state, [0.0, 0.0]])
+    orbit, multipliers, *_ = rig._newton(start, mode, 31.0, amplitude, 1, scale, 30 * rig.rtol, 10, 0.0)
+    flip = multipliers[np.argmin(multipliers.real)]
+    assert -1.05 < flip.real < -1.0 and flip.imag == 0
+    _, _, jacobian = rig._orbit_jacobian
+    values, vectors = np.linalg.eig(jacobian)
+    direction = vectors[:, np.argmin(values.real)].real
+    unknowns = rig._unknowns(mode)
+    near = orbit.copy()
+    near[unknowns] += 1e-4 * direction / np.abs(direction).max() * scale[unknowns]
+    near = rig._complete(near, rig.conserved(orbit))
+
+    z, code, history, accepted = near.copy(), mode, [(near[: rig.n_periodic] / scale, neighbour.mode)], 0
+    for _ in range(20):
+        z, code, *_ = rig.run(z, code, 31.0, amplitude, 1)
+        z[rig.n_periodic :] = 0.0
+        history.append((z[: rig.n_periodic] / scale, cc.MODE_NAMES[code]))
+        accepted = _repeat_length(history, 1e-5, 8)
+        if accepted:
+            break
+    assert accepted == 2
+    taken = rig._record(z, code, 31.0, AMPLITUDE_PP_M, 2, np.zeros(0), 0, True).dynamic_stiffness
+    k = doubled.dynamic_stiffness
+    assert abs(_loss_angle_deg(taken) - _loss_angle_deg(k)) > 2 * HELD_TO[1]  # what the reference reports
+
+    ran_on, *_ = rig.run_on(near, neighbour.mode, 31.0, AMPLITUDE_PP_M, RUN_ON_PERIODS, 2)
+    assert abs(abs(ran_on) / abs(k) - 1) < 2e-4
+    assert abs(_loss_angle_deg(ran_on) - _loss_angle_deg(k)) < 0.05
+
+    stays, *_ = rig.run_on(neighbour.state, neighbour.mode, 30.0, AMPLITUDE_PP_M, RUN_ON_PERIODS, 1)
+    assert abs(abs(stays) / abs(neighbour.dynamic_stiffness) - 1) < 2e-4
+    assert abs(_loss_angle_deg(stays) - _loss_angle_deg(neighbour.dynamic_stiffness)) < 0.01

@@ -833,6 +833,23 @@ class CompiledRig:
             z, r, end_mode = trial, r_trial, trial_mode
         return None
 
+    def run_on(self, state, mode: str, freq_hz: float, amplitude_pp_m: float, periods: int,
+               record_periods: int) -> tuple[complex, np.ndarray, str]:  # fmt: skip
+        """Integrate ``periods`` periods on from ``state`` (a mount state at a period boundary, e.g. the
+        reference's ``final_state``) with no steady-state criterion, then record ``record_periods``
+        more: (K* over that record [N/m], the state and mode at its end). What a rig that kept running
+        would show: where ``state`` lies near an unstable orbit, the trajectory leaves it."""
+        amplitude = 0.5 * amplitude_pp_m
+        z = np.concatenate([np.asarray(state, dtype=float)[: self.n_mount], [0.0, 0.0]])
+        z[self.n_periodic :] = 0.0
+        code = cc.MODE_CODES[mode]
+        for _ in range(periods):
+            z, code, *_ = self.run(z, code, freq_hz, amplitude, 1)
+            z[self.n_periodic :] = 0.0  # the quadratures of one period, not of the whole run
+        record = self._record(z, code, freq_hz, amplitude_pp_m, record_periods, np.zeros(0), 0, True)
+        end, end_code, *_ = self.run(z, code, freq_hz, amplitude, record_periods)
+        return record.dynamic_stiffness, end[: self.n_mount], cc.MODE_NAMES[int(end_code)]
+
     def _by_waiting(self, z, mode, freq_hz, amplitude_pp_m, start_period, scale, max_periods=150,
                     tolerance=1e-5, max_subharmonic=8, average_periods=40):  # fmt: skip
         """The reference's criterion (period-end states repeating after m periods at each of the last

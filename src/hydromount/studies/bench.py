@@ -7,8 +7,10 @@ on the same machine, so that a shared, noisy machine changes both sides alike:
    the reference (scipy Radau, waiting for periodicity) and with each fast path (shooting, harmonic
    balance with the DLFT contact): seconds per point, the ratio to the reference, and the largest
    deviation from it in |K*| and loss angle (over every point, and over the points where the
-   reference settled on a periodic state); and the same grid for the fluid model with its
-   decoupler fixed, the smooth model, where the balance needs no contact;
+   reference settled on a periodic state; a settled point from which a fast path differs by more
+   than the issue's tolerance is checked by running the reference's trajectory on, and one that
+   then moves away is counted apart, :func:`_reference_run_on`); and the same grid for the fluid
+   model with its decoupler fixed, the smooth model, where the balance needs no contact;
 2. the cost of the fastest path for 50, 200 and 800 points (it should grow linearly);
 3. the whole pipeline, `snakemake --forceall`, in a copy of the repository with the fast and with the
    reference solvers (config ``solvers``).
@@ -35,10 +37,69 @@ from hydromount.studies.responses import frequency_grid
 REPO = Path(__file__).resolve().parents[3]
 
 
-def _sweep(spec, freq_hz, amplitudes_pp_m, solver: str, label: str = "") -> tuple[pd.DataFrame, float]:
+RUN_ON_PERIODS = 500
+"""How long the reference's trajectory is run on past its end (:func:`_reference_run_on`): at the
+fluid model's 2 mm p-p, 31 Hz, 250-450 periods take it from the unstable period-1 orbit it had taken
+for a 2-period repeat to the stable 2-period orbit (whose multiplier is 0.92)."""
+HELD_TO = (0.005, 0.5)
+"""The tolerance a fast path is held to against the reference (issue 13): |K*| relative, loss angle
+[deg]. A settled reference point from which a fast path differs by more is checked by running the
+reference on (:func:`_reference_run_on`)."""
+
+
+def _sweep(spec, freq_hz, amplitudes_pp_m, solver: str, label: str = "",
+           solutions: list | None = None) -> tuple[pd.DataFrame, float]:  # fmt: skip
     start = time.perf_counter()
-    table = stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label or spec.type, solver)
+    table = stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label or spec.type, solver, solutions)
     return table, time.perf_counter() - start
+
+
+def _beyond(found: pd.DataFrame, reference: pd.DataFrame) -> pd.Series:
+    """Where ``found`` differs from ``reference`` (indexed alike) by more than ``HELD_TO``."""
+    magnitude = (found["magnitude_N_per_m"] / reference["magnitude_N_per_m"] - 1).abs()
+    angle = (found["loss_angle_deg"] - reference["loss_angle_deg"]).abs()
+    return (magnitude > HELD_TO[0]) | (angle > HELD_TO[1])
+
+
+def _run_on(spec, solution, record_periods: int) -> complex:
+    """K* over ``record_periods`` periods after the reference's ``solution`` has been run on
+    ``RUN_ON_PERIODS`` periods from its end state (compiled integrator, no steady-state criterion)."""
+    from hydromount.analysis.shooting import CompiledRig
+
+    rig = CompiledRig(rig_model(spec, solution.amplitude_pp_m))
+    stiffness, *_ = rig.run_on(solution.state, solution.mode, solution.freq_hz, solution.amplitude_pp_m,
+                               RUN_ON_PERIODS, record_periods)  # fmt: skip
+    return stiffness
+
+
+def _reference_run_on(spec, found: pd.DataFrame, reference: pd.DataFrame, solutions: dict) -> pd.DataFrame:
+    """The settled reference points that do not hold when the reference is run on.
+
+    The reference accepts a steady state when its period-end states repeat to 1e-5 of their scales
+    (:func:`hydromount.analysis.rig._repeat_length`). Near a period doubling that test passes on an
+    unstable orbit: at the fluid model's 2 mm p-p, 31 and 32 Hz, its trajectory, arriving from 30 Hz
+    within about 1e-4 of the period-1 orbit whose multiplier has just passed -1, repeats after 2
+    periods to |mu^2 - 1| times that distance; only hundreds of periods later does it reach the
+    stable 2-period orbit. So at each point where the reference settled, both are periodic and
+    ``found`` differs from it by more than ``HELD_TO``, the reference's own trajectory is run on
+    (:func:`_run_on`, over the least common multiple of both repeats). Returns those whose run-on K*
+    moved from the reference's by more than ``HELD_TO`` (their magnitude and loss angle, indexed as
+    the tables): not a steady state of the reference. ``solutions`` maps the index to the reference's
+    solutions."""
+    reference = reference.loc[found.index]
+    candidates = reference["periodic"].astype(bool) & found["periodic"].astype(bool) & _beyond(found, reference)
+    rows = {}
+    for index in found.index[candidates]:
+        repeat = int(np.lcm(int(found.at[index, "repeat_periods"]), int(reference.at[index, "repeat_periods"])))
+        stiffness = _run_on(spec, solutions[index], repeat)
+        moved = pd.DataFrame(
+            {"magnitude_N_per_m": [abs(stiffness)], "loss_angle_deg": [float(np.degrees(np.angle(stiffness)))]}
+        )
+        if _beyond(moved, reference.loc[[index]].reset_index(drop=True)).iloc[0]:
+            rows[index] = moved.iloc[0]
+    table = pd.DataFrame(rows.values(), columns=["magnitude_N_per_m", "loss_angle_deg"])
+    table.index = pd.MultiIndex.from_tuples(list(rows), names=found.index.names) if rows else found.index[:0]
+    return table
 
 
 def fig8_benchmark_cases(config: dict, amplitudes_pp_mm=None, freq_step_hz=None):
@@ -102,6 +163,7 @@ def grid_benchmark(
         columns = {solver: [] for solver in solvers}
         seconds = {solver: np.full((runs_of[solver], len(amplitudes_pp_m)), np.nan) for solver in solvers}
         failures, identical = {}, dict.fromkeys(solvers, True)
+        reference_solutions = []  # the reference's solutions, in its table's order
         for k, amplitude in enumerate(amplitudes_pp_m):
             order = [*((solver, 0) for solver in fast), ("reference", 0)]
             order += [(solver, run) for run in range(1, repeats) for solver in fast]
@@ -109,7 +171,8 @@ def grid_benchmark(
                 if solver in failures:
                     continue
                 try:  # each amplitude its own sweep in frequency, as in one: the columns' cost
-                    table, spent = _sweep(spec, freq_hz, [amplitude], solver, label)
+                    kept = {"solutions": reference_solutions} if solver == "reference" else {}
+                    table, spent = _sweep(spec, freq_hz, [amplitude], solver, label, **kept)
                 except RuntimeError as exc:  # a fast path that fails somewhere is a result, not a crash
                     if solver == "reference":
                         raise
@@ -128,6 +191,7 @@ def grid_benchmark(
             say(f"  {label:12s} {amplitude * 1e3:g} mm p-p, {len(freq_hz)} points: {timed}")
         tables = {solver: pd.concat(columns[solver]) for solver in solvers if solver not in failures}
         reference = tables["reference"]
+        by_index = dict(zip(reference.index, reference_solutions, strict=False))
         for solver in solvers:
             if solver in failures:
                 rows.append({"model": label, "solver": solver, "points": 0, "failure": failures[solver]})
@@ -136,13 +200,17 @@ def grid_benchmark(
             reference_runs = seconds["reference"][0]
             spread = {"repeats": len(runs), "repeats_identical": identical[solver]}
             totals = runs.sum(axis=1)  # the whole grid's time in each repeat (for the spread)
+            # outside every clock: the settled reference points that do not hold when run on
+            run_on = _reference_run_on(spec, tables[solver], reference, by_index) if solver != "reference" else None
             row = _comparison(label, solver, tables[solver], reference, float(np.median(runs, axis=0).sum()),
-                              float(reference_runs.sum()))  # fmt: skip
+                              float(reference_runs.sum()), run_on)  # fmt: skip
             rows.append({**row, **spread, "seconds_min": float(totals.min()), "seconds_max": float(totals.max())})
             if len(amplitudes_pp_m) > 1:
                 for k, amplitude in enumerate(amplitudes_pp_m):
-                    row = _comparison(label, solver, columns[solver][k], columns["reference"][k],
-                                      float(np.median(runs[:, k])), float(reference_runs[k]))  # fmt: skip
+                    column = columns[solver][k]
+                    column_run_on = None if run_on is None else run_on[run_on.index.isin(column.index)]
+                    row = _comparison(label, solver, column, columns["reference"][k], float(np.median(runs[:, k])),
+                                      float(reference_runs[k]), column_run_on)  # fmt: skip
                     by_amplitude.append(
                         {
                             **row,
@@ -158,13 +226,18 @@ def grid_benchmark(
 
 
 def _comparison(label: str, solver: str, found: pd.DataFrame, reference: pd.DataFrame, seconds: float,
-                reference_seconds: float) -> dict:  # fmt: skip
-    """One row of :func:`grid_benchmark`: ``found`` against ``reference`` (indexed alike)."""
+                reference_seconds: float, run_on: pd.DataFrame | None = None) -> dict:  # fmt: skip
+    """One row of :func:`grid_benchmark`: ``found`` against ``reference`` (indexed alike); ``run_on``:
+    the settled reference points that moved when run on (:func:`_reference_run_on`), K* there."""
     reference = reference.loc[found.index]
+    run_on = reference.iloc[:0] if run_on is None else run_on
     # Where the reference never repeated within its 150 periods it reports the average of 40 more:
     # near a period doubling (mount D at 2 mm p-p, 31-36 Hz) that is a transient still growing
-    # into the doubled orbit (tests/test_period_doubling.py), no steady state to be held to.
-    settled = reference["periodic"].astype(bool)
+    # into the doubled orbit (tests/test_period_doubling.py), no steady state to be held to. Nor is
+    # a point it took for settled whose own trajectory, run on, moves away (``run_on``): there the
+    # fast path is compared with where the trajectory went.
+    settled = reference["periodic"].astype(bool) & ~found.index.isin(run_on.index)
+    moved = found.loc[run_on.index]
     # a balance also finds unstable orbits (marked so by the integrator's multipliers, A20)
     verdict = found["stable"].astype("boolean")
     unstable, undecided = verdict.eq(False).fillna(False), verdict.isna()
@@ -182,7 +255,12 @@ def _comparison(label: str, solver: str, found: pd.DataFrame, reference: pd.Data
         "max_loss_angle_difference_deg": float(angle.max()),
         "max_rel_magnitude_difference_settled": float(magnitude[settled].max()),
         "max_loss_angle_difference_deg_settled": float(angle[settled].max()),
-        "unsettled_reference_points": int((~settled).sum()),
+        "unsettled_reference_points": int((~reference["periodic"].astype(bool)).sum()),
+        "reference_points_run_on": len(run_on),
+        "max_rel_magnitude_difference_run_on": float(
+            (moved["magnitude_N_per_m"] / run_on["magnitude_N_per_m"] - 1).abs().max()
+        ),
+        "max_loss_angle_difference_deg_run_on": float((moved["loss_angle_deg"] - run_on["loss_angle_deg"]).abs().max()),
         "unstable_points": int(unstable.sum()),
         "undecided_points": int(undecided.sum()),  # the reference's, shooting's waiting ones
         "max_rel_magnitude_difference_stable": float(

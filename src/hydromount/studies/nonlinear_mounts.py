@@ -23,11 +23,13 @@ CLEARANCE_BALANCE_HARMONICS = 40
 tests/test_harmonic_balance_contact.py)."""
 
 
-def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "shooting") -> pd.DataFrame:
+def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "shooting",
+                    solutions: list | None = None) -> pd.DataFrame:  # fmt: skip
     """K*(f, X) on the rig through the one steady-state API
     (:class:`~hydromount.analysis.steady_state.SteadyStateSolver`). Each amplitude is swept up in
     frequency, each point starting from the previous point's steady state (continuation: shorter
-    transients, same answer)."""
+    transients, same answer). ``solutions``, if given, receives each point's
+    :class:`~hydromount.analysis.steady_state.PeriodicSolution` in the table's order."""
     from hydromount.analysis.steady_state import RigDrive, SteadyStateSolver
 
     if solver not in RIG_SOLVERS:
@@ -41,6 +43,8 @@ def stiffness_sweep(spec, freq_hz, amplitudes_pp_m, label: str, solver: str = "s
         for freq in freq_hz:
             previous = method.solve(RigDrive(float(freq), float(amplitude)), initial=previous)
             rows.append(_solution_row(label, previous))
+            if solutions is not None:
+                solutions.append(previous)
     return pd.DataFrame(rows)
 
 
