@@ -667,6 +667,34 @@ def test_bench_runs_on_a_settled_reference_point_that_a_fast_path_disagrees_with
     assert row["unsettled_reference_points"] == 1
 
 
+def test_bench_names_the_slower_model_and_its_fastest_path(capsys):
+    """The line issue 13's ratio is read from: on each Fig. 8 model the fast solver with the least
+    time a point (a failed one has none), the slower model the one whose fastest path takes longer,
+    and its ratio, not the smaller of the two models' ratios (on the 2 mm column of 5c85192's bench
+    the approximate model's 547 was printed as the slower model's while the fluid model's fastest
+    path took longer and was 1097 times the reference)."""
+    import numpy as np
+    import pandas as pd
+
+    from hydromount.cli.replication import _print_fastest
+
+    table = pd.DataFrame(
+        {
+            "model": ["fluid", "fluid", "fluid", "approximate", "approximate", "fluid_fixed"],
+            "solver": ["shooting", "harmonic_balance", "reference", "shooting", "harmonic_balance", "shooting"],
+            "s_per_point": [2.54e-3, np.nan, 2.79, 2.04e-3, 8.1e-2, 1e-4],
+            "ratio_to_reference": [1097.0, np.nan, 1.0, 547.0, 13.7, 9999.0],
+        }
+    )
+    _print_fastest(table, "the 2 mm p-p column")
+    printed = capsys.readouterr().out
+    assert "on the slower model, fluid (2.54 ms a point)" in printed
+    assert "shooting, is 1097 times faster than the reference per point" in printed
+    assert "(approximate: shooting, 547 times)" in printed
+    _print_fastest(table[table["model"] != "approximate"], "the whole grid")  # one paper model: nothing
+    assert capsys.readouterr().out == ""
+
+
 def test_bench_refuses_an_unknown_model_before_any_work(capsys):
     """``--models`` names only the bench's cases; a typo is a usage error naming the option and the
     models there are, before any sweep runs."""

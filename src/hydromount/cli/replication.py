@@ -86,16 +86,20 @@ def cmd_bench(args) -> None:
 
 def _print_fastest(table, where: str) -> None:
     """The fastest path on the slower of the paper's two Fig. 8 models (the ratio that issue 13 asks
-    to be 500), if both were benched."""
+    to be 500), if both were benched: on each model the fast solver with the least time a point
+    (one that failed there has none), the slower model the one whose fastest path takes longer; its
+    ratio is printed, and the other model's after it."""
     paper = table[table["model"].isin(["fluid", "approximate"])]
-    fast = paper[paper["solver"] != "reference"]
-    if fast.empty or paper["model"].nunique() < 2:
+    fast = paper[(paper["solver"] != "reference") & paper["s_per_point"].notna()]
+    if fast.empty or paper["model"].nunique() < 2 or fast["model"].nunique() < 2:
         return
-    # a solver that failed on one of the models (no ratio) cannot be the fastest on the slower one
-    best = fast.assign(ratio=fast["ratio_to_reference"].fillna(0.0)).groupby("solver")["ratio"].min()
+    best = fast.loc[fast.groupby("model")["s_per_point"].idxmin()].set_index("model")
+    slower = best["s_per_point"].idxmax()
+    row, other = best.loc[slower], best.drop(slower).iloc[0]
     print(
-        f"Fig. 8 models, {where}: the fastest path, {best.idxmax()}, is {best.max():.0f} times faster than the "
-        "reference per point on the slower of the two models"
+        f"Fig. 8 models, {where}: on the slower model, {slower} ({1e3 * row['s_per_point']:.3g} ms a point), the "
+        f"fastest path, {row['solver']}, is {row['ratio_to_reference']:.0f} times faster than the reference per "
+        f"point ({best.index.drop(slower)[0]}: {other['solver']}, {other['ratio_to_reference']:.0f} times)"
     )
 
 
