@@ -140,7 +140,10 @@ def test_rubber_mount_points_give_the_voigt_stiffness(tmp_path):
 
 
 def test_a_point_at_the_file_values_equals_the_fig8_sweep(tmp_path):
-    """Overriding the gap with its own value changes nothing: the point equals the Fig. 8 study."""
+    """Overriding the gap with its own value changes nothing: the point equals the Fig. 8 study, and
+    says as the Fig. 8 table does after how many periods each steady state repeats (0: it did not, and
+    the values are a 40-period average; at 1 mm p-p, 5 Hz the fluid model's response does not repeat,
+    at 15 Hz it does after one period)."""
     from hydromount.studies.nonlinear_mounts import stiffness_sweep
 
     path = _write_sweep(tmp_path, parameters={"mount.decoupler_gap": {"values": ["0.5 mm"]}})
@@ -149,6 +152,11 @@ def test_a_point_at_the_file_values_equals_the_fig8_sweep(tmp_path):
     reference = stiffness_sweep(load_mount(PARAMS / "mount_D_fluid.yaml"), np.array([5.0, 15.0]), [1e-3], "fluid")
     got = table[table["quantity"] == "magnitude"]["value"].to_numpy()
     np.testing.assert_allclose(got, reference["magnitude_N_per_m"].to_numpy(), rtol=1e-9)  # CSV: 10 digits
+    repeats = table[table["quantity"] == "repeat_periods"]
+    assert list(repeats["unit"]) == ["periods", "periods"] and list(repeats["freq_hz"]) == [5.0, 15.0]
+    expected = np.where(reference["periodic"], reference["repeat_periods"], 0)
+    np.testing.assert_array_equal(repeats["value"].to_numpy(), expected)
+    assert list(expected) == [0, 1]
 
 
 @pytest.mark.slow

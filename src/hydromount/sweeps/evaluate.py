@@ -3,7 +3,9 @@ columns ``amplitude_pp_mm, freq_hz, mode`` (empty where they do not apply).
 
 - ``dynamic_stiffness``: |K*| [N/m] and loss angle [deg] on the rig at each amplitude and frequency
   (the steady-state solver of the sweep file for a non-linear mount, Eq. 6's F_T over the imposed
-  displacement; the exact blocked stiffness for a linear one).
+  displacement; the exact blocked stiffness for a linear one); for a non-linear mount also
+  ``repeat_periods`` [periods], after how many periods the steady state repeats, 0 where it did not
+  repeat and |K*| and the loss angle are the average over a record of 40 periods (A14).
 - ``modes``: natural frequency [Hz] and damping ratio [%] of each underdamped mode of the vehicle with
   a linear model of the mount (by default the quasi-linear mount fitted to the point's own rig K*,
   as the paper goes from Fig. 8 to Table 4), labelled as in Tables 3-4, and the engine's share of its kinetic
@@ -52,7 +54,8 @@ def _nonlinear(spec) -> bool:
 
 
 def dynamic_stiffness_rows(spec, amplitudes_pp_mm, freqs_hz, solver: str) -> list[dict]:
-    """|K*| and loss angle at every (amplitude, frequency)."""
+    """|K*| and loss angle at every (amplitude, frequency), and for a non-linear mount its repeat
+    (module docstring)."""
     freqs = np.asarray(freqs_hz, dtype=float)
     rows = []
     if _nonlinear(spec):
@@ -63,6 +66,9 @@ def dynamic_stiffness_rows(spec, amplitudes_pp_mm, freqs_hz, solver: str) -> lis
             at = {"amplitude_pp_mm": r.amplitude_pp_mm, "freq_hz": r.freq_hz}
             rows.append(result_row("dynamic_stiffness", "magnitude", "N/m", r.magnitude_N_per_m, **at))
             rows.append(result_row("dynamic_stiffness", "loss_angle", "deg", r.loss_angle_deg, **at))
+            # which values are an orbit and which an average over a response that does not repeat
+            repeat = r.repeat_periods if r.periodic else 0
+            rows.append(result_row("dynamic_stiffness", "repeat_periods", "periods", repeat, **at))
         return rows
     k = blocked_dynamic_stiffness(mount_from_spec(spec), freqs).transmitted
     for amplitude in amplitudes_pp_mm:  # a linear mount's K* does not depend on the amplitude
