@@ -55,7 +55,7 @@ def test_nominal_amplitude_on_the_paper_vehicle_is_still_the_fixed_point(mount_n
     the paper's reading it grows (the estimate's k_1 softens with X), so the root lies above G(0)
     (paper_notes.md, A18, A27).
 
-    The describing function's G is smooth: X = G(X) to 1e-9. The paper's reading's G at 26.8 mm p-p
+    The describing function's G is smooth: X = G(X) to 1e-9. The paper's reading's G at 26.6 mm p-p
     carries the noise of its constants (15 shooting points and the fit at each X, whose
     Levenberg-Marquardt is not deterministic there, A27), so a fixed point to 1e-9 is below what G
     resolves; since shooting follows period doublings that check failed after another test had run in

@@ -241,5 +241,5 @@ def test_approximate_nominal_amplitude_is_the_mount_deflection_it_produces():
     deflection = 2 * 1000.0 * abs(h[network.index("front_body")] - h[network.index("engine")])
     assert deflection == pytest.approx(amplitude, rel=1e-6)
     # A plausibility range, not the check (that is the fixed point above): the cavitating fluid model
-    # itself deflects 26.9 mm p-p in the same run (A19), and the paper's reading finds 26.8 mm (A18).
+    # itself deflects 26.9 mm p-p in the same run (A19), and the paper's reading finds 26.6 mm (A18, A27).
     assert 1e-3 < amplitude < 50e-3

@@ -38,6 +38,7 @@ from hydromount.mounts.clearance import MODE_CODES, MODE_NAMES
 from hydromount.mounts.clearance import UPPER_CODE as UPPER
 from hydromount.mounts.laws import (
     compiled_form,
+    law_error_weight,
     law_gap,
     law_gap_length,
     law_impact,
@@ -262,9 +263,11 @@ def integrate(
     ``sample_t`` (ascending, inside [t0, t1]) are written into ``samples`` / ``sample_modes`` from
     the step's Hermite interpolant. ``loss_index`` >= 0: a state (with zero rate) that accumulates
     the impact losses, so that the samples carry them. status: 0 ok, 1 too many switches, 2 step
-    size underflow, 3 the plate is outside its gap (a free start beyond a stop, or a release straight
-    into it), 4 more than ``max_steps`` steps (accepted or rejected): a work limit, so that parameters
-    that make the model too stiff for an explicit method fail in seconds instead of running for hours."""
+    size underflow, 3 the plate is outside its gap (a free start beyond a stop, or, with sensitivities,
+    a release straight into it: without them such a release, a grazing one, puts the plate back at
+    the stop and takes one whole step there before it may release again), 4 more than ``max_steps``
+    steps (accepted or rejected): a work limit, so that parameters that make the model too stiff for
+    an explicit method fail in seconds instead of running for hours."""
     no_sensitivity = np.zeros((0, 0))
     return integrate_sensitivity(
         system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, t0, t1, z0, mode0, rtol, atol, h0,
@@ -415,6 +418,7 @@ def _integrate_loop(
     if n_s > 0:
         _jacobian_times(law, p, drive, s0, c0, z, mode, phi, dphi[0])
     steps = 0
+    reattached = False  # back at a stop after a spurious release, until the next step is taken
     while t < t1:
         if h > t1 - t:
             h = t1 - t
@@ -442,11 +446,14 @@ def _integrate_loop(
         for i in range(n_z):
             z_new[i] = tmp[i]  # the 7th stage's argument is the 5th-order solution
         error = 0.0
+        weighted, weight = law_error_weight(law, p, z, z_new, offset)  # the chamber's volume error
         for i in range(n_z):
             e = 0.0
             for j in range(7):
                 e += _E[j] * k[j, i]
             scale = atol[i] + rtol * max(abs(z[i]), abs(z_new[i]))
+            if i == weighted:
+                e *= weight
             error += (h * e / scale) ** 2
         error = np.sqrt(error / n_z)
         if n_s > 0 and error <= 1.0:
@@ -489,15 +496,24 @@ def _integrate_loop(
         a0, b0 = _event_value(system, law, p, idx, z, mode)
         a1, b1 = _event_value(system, law, p, idx, z_new, mode)
         hit = -1
+        release_at_end = False
         if mode == FREE:
             if a0 <= 0.0 and a1 >= 0.0 and not (a0 == 0.0 and a1 == 0.0):
                 hit = UPPER
             elif b0 >= 0.0 and b1 <= 0.0 and not (b0 == 0.0 and b1 == 0.0):
                 hit = LOWER
+        elif reattached and a1 <= 0.0:
+            # The step after a spurious release (below) stays at the stop whole; it releases at its
+            # end if the contact does not push there (so time advances by a step on every attempt).
+            hit = FREE
+            release_at_end = True
         elif a0 > 0.0 and a1 <= 0.0:
             hit = FREE
         t_end = t_new
-        if hit >= 0:
+        if release_at_end:
+            for i in range(n_z):
+                tmp[i] = z_new[i]
+        elif hit >= 0:
             lo, hi = t, t_new
             if (hit == UPPER and a0 == 0.0) or (hit == LOWER and b0 == 0.0):
                 # Bracket the return: the last time inside the gap before the step's end.
@@ -512,7 +528,17 @@ def _integrate_loop(
                         hi = probe
                         break
                 if lo == t:  # never inside: it went straight back into the stop
-                    return mode, h, switches, impact_loss, 3
+                    if n_s > 0:  # no derivative through a release that did not happen
+                        return mode, h, switches, impact_loss, 3
+                    # A spurious release (a grazing one: the contact force touched 0 and the plate is
+                    # pushed into the stop again): back at the stop from t, where the plate still is
+                    # at rest, and the step is taken again there.
+                    mode = hit
+                    law_put_at_stop(law, p, z[offset : offset + idx[4]], hit)
+                    reattached = True
+                    system_rhs(system, law, p, drive, mat_c, mat_k, col_f, col_m, damping, idx, s0, c0, z, mode,
+                               k[0])  # fmt: skip
+                    continue
             for _ in range(60):
                 mid = 0.5 * (lo + hi)
                 _hermite(t, z, k[0], t_new, z_new, k[6], mid, tmp)
@@ -537,6 +563,7 @@ def _integrate_loop(
             next_sample += 1
         if hit < 0:
             t = t_new
+            reattached = False
             for i in range(n_z):
                 z[i] = z_new[i]
                 k[0, i] = k[6, i]
@@ -569,6 +596,7 @@ def _integrate_loop(
             mode = stop if law_pressing_force(law, p, y, stop) > 0.0 else FREE
         else:
             mode = FREE
+            reattached = False
         switches += 1
         if switches > max_switches:
             return mode, h, switches, impact_loss, 1

@@ -42,6 +42,7 @@ import numpy as np
 
 from hydromount.analysis import compiled as cc
 from hydromount.mounts.clearance import SwitchingError, lowest_absolute_pressure
+from hydromount.mounts.top_chamber import GAS_ERROR_WEIGHT_CAP
 
 NEUTRAL_TOLERANCE = 1e-3
 """Multipliers within this of 1 (modulus and argument) are the neutral directions, not instability."""
@@ -313,10 +314,11 @@ class CompiledRig:
         """The conserved quantity (module docstring) at a period boundary, where x = 0 [m^3 or m]."""
         return self.model.conserved(y)
 
-    def _complete(self, z: np.ndarray, invariant: float) -> np.ndarray:
-        """``z`` with its dependent state set so that the conserved quantity equals ``invariant``."""
+    def _complete(self, z: np.ndarray, invariant: float, x_m: float = 0.0) -> np.ndarray:
+        """``z`` with its dependent state set so that the conserved quantity equals ``invariant``, at
+        the drive's displacement ``x_m`` [m] (0 at a period boundary)."""
         completed = np.array(z, dtype=float)
-        completed[: self.n_mount] = self.model.complete(z[: self.n_mount], invariant)
+        completed[: self.n_mount] = self.model.complete(z[: self.n_mount], invariant, x_m)
         return completed
 
     def steady_state(
@@ -332,7 +334,6 @@ class CompiledRig:
         ``tolerance``: on |P(y) - y| in units of each state's scale (default 30 rtol: the
         integration's own noise puts a floor near rtol under it)."""
         amplitude = 0.5 * amplitude_pp_m
-        scale = self.model.state_scale(amplitude)[: self.n_periodic]
         self.periods_integrated = 0
         tolerance = 30 * self.rtol if tolerance is None else tolerance
         if initial is None:
@@ -342,6 +343,12 @@ class CompiledRig:
         z = np.concatenate([np.asarray(y, dtype=float)[: self.n_mount], [0.0, 0.0]])
         z[self.n_periodic :] = 0.0
         mode = cc.MODE_CODES[mode_name]
+        pressure_scale = self.model.state_scale(amplitude)[: self.n_periodic]
+        scale = None  # Newton's, from the first attempt's start (_volume_scale)
+        # The sweep's conserved quantity, kept through every plain run below: the integrator drifts it
+        # by its error (most where the top chamber cavitates, its volume there steep in p_1), and a
+        # drift would pass on to every later point of the sweep.
+        invariant = self.conserved(z)
         # A neighbour's steady state is a good first guess as it is; from rest, let three periods pass.
         # If the plate switches near the section t = 0, Newton cannot hold the mode there: then the
         # section is moved a quarter or half period on (the phase), and the orbit carried back to t = 0.
@@ -369,10 +376,14 @@ class CompiledRig:
             looking_again = subharmonic is not None and attempt == 0
             for k in range(warmup):
                 z, mode, *_ = self.run(z, mode, freq_hz, amplitude, 1, done + k)
+                z = self._complete(z, invariant)
             done += warmup
             start, start_mode = (z, mode) if override is None else override
             if phase:
                 start, start_mode, *_ = self.run(z, mode, freq_hz, amplitude, phase, done)
+                start = self._complete(start, invariant, amplitude * np.sin(2 * np.pi * phase))
+            if scale is None:  # from the state the attempt starts near (not from a prediction)
+                scale = self._volume_scale(pressure_scale, z)
             try:
                 iterations = min(max_iterations, SUBHARMONIC_ITERATIONS) if looking_again else max_iterations
                 found = self._newton(start, start_mode, freq_hz, amplitude, repeat, scale, tolerance, iterations, phase)
@@ -399,6 +410,7 @@ class CompiledRig:
                     )
             if phase:  # the state at t = 0 (mod T), where the next point of a sweep starts
                 boundary, boundary_mode, *_ = self.run(z0, start_mode, freq_hz, amplitude, repeat - phase, phase)
+                boundary = self._complete(boundary, invariant)
                 state = replace(state, state=boundary[: self.n_mount], mode=cc.MODE_NAMES[boundary_mode])
             if state.stable:
                 if not phase and repeat == 1 and self._previous_jacobian is not None:
@@ -418,8 +430,28 @@ class CompiledRig:
             rejected = float("nan")
         self._previous_jacobian = None
         self._history.clear()
-        state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), scale)
+        state = self._by_waiting(z, mode, freq_hz, amplitude_pp_m, max(done, 1), pressure_scale, invariant=invariant)
         return replace(state, method="waiting", rejected_multiplier=rejected)
+
+    def _volume_scale(self, scale: np.ndarray, z: np.ndarray) -> np.ndarray:
+        """The scales of the periodic states for Newton at a point whose section state is near ``z``
+        (the point's first start):
+        ``scale`` (:meth:`~hydromount.mounts.clearance.ClearanceModel.state_scale`) with the top
+        chamber's divided by the integrator's error weight there (the chamber's compliance over its
+        walls', :func:`hydromount.mounts.top_chamber.gas_error_weight`), so that Newton's tolerance,
+        like the step control, bounds the chamber's volume, not its pressure. Where the chamber
+        cavitates at the section, its volume, and through the conserved quantity the other chamber's
+        pressure, moves by a huge amount per pascal: at 26.8 mm p-p, 36 Hz (the section's p_1 some 30
+        Pa above the vapour pressure) the pressure scale let p_1 pass 0.04 Pa from the orbit, which put
+        p_2 40 Pa and K* 0.3 % from it. Once per point, from the state Newton starts near, so that
+        every Jacobian of the point is scaled alike (from the state the first attempt starts near:
+        from rest, after the warm-up periods)."""
+        index, weight = cc.law_error_weight(self.law, self.p, z, z, 0)
+        if not 0 <= index < scale.shape[0] or weight == 1.0:
+            return scale
+        scaled = scale.copy()
+        scaled[index] /= weight
+        return scaled
 
     def _repeats_sooner(self, run, repeat: int, scale: np.ndarray, tolerance: float) -> bool:
         """Whether the ``repeat``-period orbit recorded in ``run`` (256 samples a period from its
@@ -575,6 +607,10 @@ class CompiledRig:
             g = self.model.gap_state
             predicted[g] = min(max(predicted[g], 0.0), self.model.gap_state_top)
         predicted = self._complete(predicted, self.conserved(z1))
+        if cc.law_error_weight(self.law, self.p, predicted, predicted, 0)[1] >= GAS_ERROR_WEIGHT_CAP:
+            # extrapolated past the top chamber's vapour pressure, where no trajectory goes (at 3 mm
+            # p-p, 18.5 Hz, from p_1 = +346 and +62 kPa gauge to -222 kPa)
+            return None
         if j0[2].shape == j1[2].shape:
             self._previous_jacobian = (j1[0], j1[1], j1[2] + ratio * (j1[2] - j0[2]))
         return predicted, cc.MODE_CODES[m1]
@@ -700,6 +736,32 @@ class CompiledRig:
                 raise _NoJacobian  # a grazing switch (the saltation's rate ~ 0): nothing to steer by
             return r, jacobian, end_mode
 
+        def polished(state, r, exact, end_mode):
+            """The converged ``state`` (residual ``r`` below the tolerance, ``exact`` its Jacobian), or,
+            where Newton's own estimate of its distance from the orbit, the step -J^-1 r, is not
+            below the tolerance, the state one such step on if its residual is below it too. A small
+            residual is not a small error where the orbit has a slow direction (a multiplier mu near
+            1, A14): the error along it is the residual over 1 - mu, and it made the orbit found
+            depend on Newton's path by up to 1e-5 of the scales (paper_notes.md, A27)."""
+            delta, *_ = np.linalg.lstsq(exact, -r, rcond=1e-7)
+            if np.abs(delta).max() < tolerance:
+                return state, r, exact, end_mode
+            trial = self._complete(state, invariant)
+            trial[unknowns] += delta * u_scale
+            if mode == cc.FREE:
+                trial[gap_index] = min(max(trial[gap_index], 0.0), gap_top)
+            trial = self._complete(trial, invariant)
+            kept = dict(last)
+            try:
+                r_trial, exact_trial, trial_mode = residual(trial, exact=True)
+            except (_NoJacobian, OutOfGapError):
+                r_trial, trial_mode = None, None
+            if trial_mode == mode and np.abs(r_trial).max() < tolerance:
+                return trial, r_trial, exact_trial, trial_mode
+            last.clear()
+            last.update(kept)
+            return state, r, exact, end_mode
+
         previous = self._previous_jacobian
         reuse = (
             previous is not None and previous[0] == mode and previous[1] == repeat
@@ -715,6 +777,7 @@ class CompiledRig:
                 if norm < tolerance and end_mode == mode:
                     if exact is None:  # converged on a plain run: the orbit's monodromy from one more
                         r, exact, end_mode = residual(z, exact=True)
+                    z, r, exact, end_mode = polished(z, r, exact, end_mode)
                     multipliers = np.linalg.eigvals(exact + identity)
                     self._previous_jacobian = (mode, repeat, exact) if not phase else None
                     self._orbit_jacobian = (mode, repeat, exact)
@@ -850,16 +913,20 @@ class CompiledRig:
         end, end_code, *_ = self.run(z, code, freq_hz, amplitude, record_periods)
         return record.dynamic_stiffness, end[: self.n_mount], cc.MODE_NAMES[int(end_code)]
 
-    def _by_waiting(self, z, mode, freq_hz, amplitude_pp_m, start_period, scale, max_periods=150,
+    def _by_waiting(self, z, mode, freq_hz, amplitude_pp_m, start_period, scale, invariant=None, max_periods=150,
                     tolerance=1e-5, max_subharmonic=8, average_periods=40):  # fmt: skip
         """The reference's criterion (period-end states repeating after m periods at each of the last
-        m + 1 period ends, two for m = 1: :func:`hydromount.analysis.rig._repeat_length`)."""
+        m + 1 period ends, two for m = 1: :func:`hydromount.analysis.rig._repeat_length`), the state
+        put back on the sweep's conserved quantity ``invariant`` after every period (the
+        integration's drift of it, not the mount's; None: ``z``'s)."""
         from hydromount.analysis.rig import _repeat_length
 
+        invariant = self.conserved(z) if invariant is None else invariant
         amplitude = 0.5 * amplitude_pp_m
         history = [(z[: self.n_periodic] / scale, cc.MODE_NAMES[mode])]
         for k in range(start_period, max_periods):
             z, mode, *_ = self.run(z, mode, freq_hz, amplitude, 1, k)
+            z = self._complete(z, invariant)
             history.append((z[: self.n_periodic] / scale, cc.MODE_NAMES[mode]))
             repeat = _repeat_length(history, tolerance, max_subharmonic)
             if repeat:

@@ -307,6 +307,7 @@ def compiled_time_response(
     Dormand-Prince integrator of :mod:`hydromount.analysis.compiled` (explicit: the mount's fastest
     mode, the free decoupler's ~1 kHz, sets the step; no Jacobian is needed)."""
     from hydromount.analysis import compiled as cc
+    from hydromount.analysis.shooting import OutOfGapError
     from hydromount.mounts.clearance import SwitchingError
 
     t_s = np.asarray(t_s, dtype=float)
@@ -342,6 +343,8 @@ def compiled_time_response(
             raise SwitchingError(f"more than {max_switches} decoupler switches before t = {end:.6g} s")
         if status == 2:
             raise RuntimeError(f"step size underflow before t = {end:.6g} s")
+        if status == 3:  # the integrator stopped where it met the plate outside its gap: no record after it
+            raise OutOfGapError(f"the decoupler plate left its gap before t = {end:.6g} s")
         if status == 4:
             raise cc.StepLimitError(
                 f"more than {cc.MAX_STEPS_PER_SECOND} integration steps a simulated second before t = {end:.6g} s: "

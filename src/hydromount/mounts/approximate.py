@@ -58,6 +58,7 @@ from hydromount.mounts.top_chamber import (
     TopChamber,
     chamber_compliance_with_slope,
     chamber_stiffness,
+    gas_error_weight,
     gas_partial_pressure,
 )
 from hydromount.params import FluidMountSpec
@@ -158,6 +159,14 @@ def parameter_vector(parameters: EffectiveParameters) -> np.ndarray:
 
 
 # ---- the law: compiled kernels ---------------------------------------------------------------------
+
+
+@_kernel
+def error_weight(p, f1_a, f1_b):
+    """The weight of F_1's error in the integrator's step control over a step from ``f1_a`` to
+    ``f1_b`` [N]: the chamber's compliance over its walls' (:func:`~hydromount.mounts.top_chamber.gas_error_weight`
+    in the effective form), so the step bounds the top chamber's volume error."""
+    return gas_error_weight(f1_a, f1_b, 1.0, p[VACUUM_RATIO], p[F1_VACUUM], p[K_1] * p[GAS_STROKE], p[F1_GAS_OFFSET])
 
 
 @_kernel

@@ -48,6 +48,7 @@ from hydromount.mounts.top_chamber import (
     chamber_compliance,
     chamber_compliance_with_slope,
     chamber_stiffness,
+    gas_error_weight,
 )
 from hydromount.params import FluidMountSpec
 
@@ -106,6 +107,14 @@ def top_stiffness(p, p1):
     """1 / C_1(p_1) [N/m^5] of :func:`top_compliance`, with one division (the rate of p_1 divides by
     C_1 at every stage of the integrators)."""
     return chamber_stiffness(p1, p[C_1], p[VACUUM_RATIO], p[P_V], p[BLEND], p[GAS], p[GAS_OFFSET])
+
+
+@_kernel
+def error_weight(p, p1_a, p1_b):
+    """The weight of p_1's error in the integrator's step control over a step from p_1 = ``p1_a`` to
+    ``p1_b`` [Pa]: C_1 over the walls' compliance (:func:`~hydromount.mounts.top_chamber.gas_error_weight`),
+    so the step bounds the top chamber's volume error."""
+    return gas_error_weight(p1_a, p1_b, p[C_1], p[VACUUM_RATIO], p[P_V], p[GAS], p[GAS_OFFSET])
 
 
 @_kernel

@@ -11,6 +11,8 @@ signatures over its parameter vector ``p`` and its state vector ``y`` (modes: 0 
     pressing_force(p, y, mode)       contact force into the stop of ``mode`` [N] (+inf: never released)
     impact(p, y, stop)               plastic impact in place; the energy lost [J]
     put_at_stop(p, y, stop)          the plate exactly at ``stop`` (in place)
+    error_weight(p, a, b)            weight of the chamber state's error over a step from a to b
+                                     (a law whose top chamber holds free gas; ``ERROR_WEIGHTED_STATE``)
 
 The solvers (the compiled integrator, shooting, the harmonic balances, the vehicle) call the
 functions below with the law's code (``law_code(model)``); each function picks the law's kernel.
@@ -139,3 +141,18 @@ def law_put_at_stop(law, p, y, stop):
         approximate.put_at_stop(p, y, stop)
     else:
         bushing.put_at_stop(p, y, stop)
+
+
+@_dispatch
+def law_error_weight(law, p, z, z_new, offset):
+    """(index into ``z``, weight) of the one state whose error estimate the integrator's step control
+    weighs (the top chamber's, by its compliance over its walls': its volume error, not its
+    pressure's; :func:`hydromount.mounts.top_chamber.gas_error_weight`), the law's states starting at
+    ``z[offset]`` over a step from ``z`` to ``z_new``; (-1, 1.0) for a law without free gas."""
+    if law == 0:
+        i = offset + fluid.P1
+        return i, fluid.error_weight(p, z[i], z_new[i])
+    if law == 1:
+        i = offset + approximate.F1
+        return i, approximate.error_weight(p, z[i], z_new[i])
+    return -1, 1.0

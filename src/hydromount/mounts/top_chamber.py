@@ -43,6 +43,16 @@ balance's sample) puts the chamber at or below its vapour pressure, which no tra
 the compliance there stays finite and positive instead of dividing by zero."""
 
 
+GAS_ERROR_WEIGHT_CAP = 1e7
+"""The largest weight of :func:`gas_error_weight`. Near the partial pressure's floor (a Newton trial
+or a warm-up state beyond the vapour pressure, which no trajectory reaches) the weight would reach
+1e15 and ask the chamber's state for an error below its own round-off: the step size underflowed
+(a forced ``make all``, the paper's reading at 26.6 mm p-p, 8 Hz). At 1e7 the effective tolerance
+of p_1, rtol times its scale over the weight, is still some 200 times its round-off at rtol 1e-8
+(mount D: 4.5e-9 Pa against 2e-11 Pa at 26.6 mm p-p), and it lies above every state the pipeline's
+trajectories reach (the deepest, Fig. 10's laminar-track run, 6 Pa of partial pressure: 8e5)."""
+
+
 @register_jitable
 def vacuum_stage_weight(value, threshold: float, blend: float):
     """0 above ``threshold``, 1 below, blended smoothly over about +-``blend`` (same units): how far
@@ -114,6 +124,27 @@ def chamber_compliance_with_slope(value, compliance: float, ratio: float, thresh
     if partial <= floor:
         return walls + gas * offset / (floor * floor), walls_slope
     return walls + gas * offset / (partial * partial), walls_slope - 2.0 * gas * offset / (partial * partial * partial)
+
+
+@register_jitable
+def gas_error_weight(value_a, value_b, compliance: float, ratio: float, threshold: float, gas: float,
+                     offset: float):  # fmt: skip
+    """c(s) / c_walls(s) at the lower of two values of s (an integration step's ends): how much more
+    volume [m^3, or the approximate model's m] one unit of error in s is worth where the free gas is
+    compliant than where only the walls are, 1 + gas offset / (P^2 c_walls), P the gas's partial
+    pressure (floored as in :func:`gas_partial_pressure`), c_walls the walls' compliance of the stage
+    s lies in (the stage's blend left out: the weight only scales the error control).
+
+    The compiled integrator multiplies the chamber state's error estimate by it, so that the step
+    control bounds the chamber's volume error, not its pressure error (paper_notes.md, A24): near the
+    vapour pressure the gas's volume gas offset / P changes by a huge amount per pascal, and an error
+    that the pressure's own scale lets pass became the volume balance's (the conserved quantity's)
+    error; at 26.8 mm p-p (the vehicle's nominal amplitude before this weight), where P falls to about
+    14 Pa, K* at rtol 1e-8 was 1.8 % from its converged value. 1 without gas; at most ``GAS_ERROR_WEIGHT_CAP``."""
+    low = min(value_a, value_b)
+    partial = max(low + offset, PARTIAL_PRESSURE_FLOOR * offset)
+    walls = compliance * (ratio if low < threshold else 1.0)
+    return min(1.0 + gas * offset / (partial * partial * walls), GAS_ERROR_WEIGHT_CAP)
 
 
 def _log_cosh(u):
