@@ -61,6 +61,26 @@ the Fig. 8 grid 1e-4 calls unstable exactly the fluid model's four orbits at 1 m
 adds 0.5 mm, 1 Hz)."""
 
 
+CLIMB_ALLOWANCE = 4.0
+"""The variational Newton takes its full step even where the residual grows, up to this factor, at
+most ``CLIMBS`` times in a row and while the residual is above ``CLIMB_FLOOR`` times the tolerance (a
+watchdog, non-monotone line search); a step that grows it more, or one more time, is halved until
+the residual falls, as every step was before. Where the orbit has a
+slow direction (a multiplier near 1: the split of the displaced volume between the decoupler and the
+track, restored only at the stops, A14), Newton's step along it is long and the map's curvature
+there makes the max-norm residual grow on the way to the orbit. Halving such steps made Newton
+converge linearly, about 0.8 an iteration: at 0.5 mm p-p, 3 Hz the fluid model's orbit (largest
+multiplier 0.99) cost 78 periods, at 4 Hz 49. With the full steps the Fig. 8 table's counts
+(``periods_to_steady_state``) say what it costs now; the orbits found are the same to Newton's
+tolerance."""
+CLIMBS = 2
+"""Full steps in a row that may grow the residual (``CLIMB_ALLOWANCE``); the next one is damped."""
+CLIMB_FLOOR = 100.0
+"""A full step may climb only while the residual is above this many times Newton's tolerance: near
+the tolerance (which is 30 rtol) the residual is mostly the integrator's noise, and a step that
+seems to climb there is noise, to be halved as before (from a balance's state, 2 mm p-p, 15 Hz,
+residuals of 8e-7 and 1e-6 decide the last iteration)."""
+
 DOUBLING_STEPS = (0.03, 0.1, 0.3)
 """Distances from an orbit that lost its stability by period doubling, along the flip multiplier's
 eigenvector in units of each state's scale, from which Newton looks for the doubled orbit (in this
@@ -704,7 +724,9 @@ class CompiledRig:
         a run carries the variational equations when the step is expected to converge (the last
         contraction of the residual, applied once more, falls below the tolerance) or when the chord
         stops contracting (less than fourfold), and the converged orbit's own monodromy always comes
-        from such a run at the orbit itself: its eigenvalues are the Floquet multipliers. The unknowns
+        from such a run at the orbit itself: its eigenvalues are the Floquet multipliers. A step is
+        halved until the residual falls, except that a full step may let it grow up to
+        ``CLIMB_ALLOWANCE`` times, ``CLIMBS`` times in a row, far from the tolerance (a watchdog). The unknowns
         and the dependent state as in :meth:`_newton_finite_differences`; the dependent state's share
         enters by the chain rule (d z_d / d z_i = -(dI/dz_i) / (dI/dz_d), I the conserved quantity)."""
         unknowns = self._unknowns(mode)
@@ -772,6 +794,7 @@ class CompiledRig:
             jacobian = previous[2] if reuse else exact
             contraction = 1e-2  # expected of the first step from a neighbour's orbit
             mismatched = int(end_mode != mode)
+            climbs = 0  # full steps in a row that were taken although the residual grew
             for iteration in range(1, max_iterations + 1):
                 norm = np.abs(r).max()
                 if norm < tolerance and end_mode == mode:
@@ -793,7 +816,11 @@ class CompiledRig:
                         trial[gap_index] = min(max(trial[gap_index], 0.0), gap_top)
                     trial = self._complete(trial, invariant)
                     r_trial, exact, trial_mode = residual(trial, exact=carry)
-                    if np.abs(r_trial).max() < norm:
+                    # far from the integration's noise a full step may climb (CLIMB_ALLOWANCE), at
+                    # most CLIMBS times in a row
+                    climbing = damping == 1.0 and climbs < CLIMBS and norm > CLIMB_FLOOR * tolerance
+                    if np.abs(r_trial).max() < (CLIMB_ALLOWANCE if climbing else 1.0) * norm:
+                        climbs = climbs + 1 if np.abs(r_trial).max() >= norm else 0
                         break
                     damping *= 0.5
                 trial_norm = np.abs(r_trial).max()
